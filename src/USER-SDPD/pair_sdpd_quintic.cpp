@@ -1,0 +1,712 @@
+/* ----------------------------------------------------------------------
+   USER-SDPD package for LAMMPS
+
+   pair_style sdpd/quintic: SDPD fluid (Espanol & Revenga 2003) with the
+   quintic spline kernel (Morris, Fox & Zhu 1997), summation density, the
+   Tait equation of state, viscous form A (Espanol-Revenga / Morris) or B
+   (central, angular-momentum conserving, Hu & Adams 2006) and thermal noise
+   from a counter-based generator. At T = 0 it is plain SPH.
+------------------------------------------------------------------------- */
+
+#include "pair_sdpd_quintic.h"
+
+#include "sdpd_eos.h"
+#include "sdpd_kernel.h"
+#include "sdpd_pair_force.h"
+#include "sdpd_random.h"
+
+#include "atom.h"
+#include "citeme.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using SDPD::QuinticKernel;
+
+namespace {
+enum { COMM_DENSITY, COMM_FORCE };
+
+const char cite_sdpd_quintic[] =
+    "pair_style sdpd/quintic command: doi:10.1063/1.3676244\n\n"
+    "@Article{Bian2012,\n"
+    " author = {X. Bian and S. Litvinov and R. Qian and M. Ellero and N. A. Adams},\n"
+    " title = {Multiscale modeling of particle in suspension with smoothed dissipative"
+    " particle dynamics},\n"
+    " journal = {Phys.\\ Fluids}, year = 2012, volume = 24, pages = {012002}\n}\n\n"
+    "@Article{Espanol2003,\n"
+    " author = {P. Espa{\\~n}ol and M. Revenga},\n"
+    " title = {Smoothed dissipative particle dynamics},\n"
+    " journal = {Phys.\\ Rev.\\ E}, year = 2003, volume = 67, pages = {026705}\n}\n\n"
+    "@Article{Morris1997,\n"
+    " author = {J. P. Morris and P. J. Fox and Y. Zhu},\n"
+    " title = {Modeling low {R}eynolds number incompressible flows using {SPH}},\n"
+    " journal = {J.\\ Comput.\\ Phys.}, year = 1997, volume = 136, pages = {214--226}\n}\n\n"
+    "@Article{Hu2006,\n"
+    " author = {X. Y. Hu and N. A. Adams},\n"
+    " title = {Angular-momentum conservative smoothed particle dynamics for incompressible"
+    " viscous flows},\n"
+    " journal = {Phys.\\ Fluids}, year = 2006, volume = 18, pages = {101702}\n}\n\n";
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
+    Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
+    check_every(100), rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
+    nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
+    invd2(nullptr), fcheck(nullptr), comm_mode(COMM_DENSITY), dt_warned(0)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_sdpd_quintic);
+  restartinfo = 1;
+  single_enable = 0;
+  manybody_flag = 1;    // forces depend on the densities of both atoms
+  comm_forward = 1;
+  comm_reverse = 3;
+}
+
+PairSDPDQuintic::~PairSDPDQuintic()
+{
+  if (copymode) return;
+  memory->destroy(numdens);
+  memory->destroy(massdens);
+  memory->destroy(pressure);
+  memory->destroy(pterm);
+  memory->destroy(invd2);
+  memory->destroy(fcheck);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(cut);
+    memory->destroy(rho0);
+    memory->destroy(soundspeed);
+    memory->destroy(eos_set);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+const QuinticKernel &PairSDPDQuintic::kernel(int itype, int jtype) const
+{
+  return kernels[itype * (atom->ntypes + 1) + jtype];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDQuintic::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_peratom();
+  compute_density();
+  update_eos_terms(atom->nlocal + atom->nghost);
+
+  const bool thermal = temperature > 0.0;
+  if (viscous_form == VISCOUS_B) {
+    if (thermal) compute_forces<VISCOUS_B, 1>();
+    else compute_forces<VISCOUS_B, 0>();
+  } else {
+    if (thermal) compute_forces<VISCOUS_A, 1>();
+    else compute_forces<VISCOUS_A, 0>();
+  }
+
+  if (vflag_fdotr) virial_fdotr_compute();
+  if (check_every > 0 && update->ntimestep % check_every == 0) check_acceleration();
+}
+
+/* ----------------------------------------------------------------------
+   pass 1: number density by summation, self term included
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::compute_density()
+{
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+
+  const int nzero = newton_pair ? nall : nlocal;
+  for (int i = 0; i < nzero; i++) numdens[i] = 0.0;
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const double w0 = QuinticKernel::w(0.0);
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double di = kernel(itype, itype).wnorm * w0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int jtype = type[j];
+      if (rsq >= cutsq[itype][jtype]) continue;
+      const QuinticKernel &k = kernel(itype, jtype);
+      const double wij = k.wnorm * QuinticKernel::w(std::sqrt(rsq) * k.inv_h);
+      di += wij;
+      if (newton_pair || j < nlocal) numdens[j] += wij;
+    }
+    numdens[i] += di;
+  }
+
+  comm_mode = COMM_DENSITY;
+  if (newton_pair) comm->reverse_comm(this, 1);
+  comm->forward_comm(this, 1);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom equation of state terms for owned and ghost atoms
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::update_eos_terms(int nall)
+{
+  const int *const type = atom->type;
+  const double *const rmass = atom->rmass;
+  const double *const mass = atom->mass;
+
+  for (int i = 0; i < nall; i++) {
+    const int itype = type[i];
+    const double m = rmass ? rmass[i] : mass[itype];
+    const double d = numdens[i];
+    const SDPD::TaitEOS eos(rho0[itype], soundspeed[itype], pback);
+    massdens[i] = m * d;
+    pressure[i] = eos.pressure(massdens[i]);
+    invd2[i] = 1.0 / (d * d);
+    pterm[i] = pressure[i] * invd2[i];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pass 2: conservative, viscous and random pair forces
+   FORM = VISCOUS_A or VISCOUS_B, THERMAL = draw random forces
+------------------------------------------------------------------------- */
+
+template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
+{
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  double *const *const f = atom->f;
+  const int *const type = atom->type;
+  const tagint *const tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int dim = domain->dimension;
+
+  const SDPD::PairForce pf(dim, viscosity, thermal_energy(), update->dt);
+  const uint32_t useed = uint32_t(seed);
+  const bigint step = update->ntimestep;
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double pti = pterm[i], idi = invd2[i];
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int jtype = type[j];
+      if (rsq >= cutsq[itype][jtype]) continue;
+      if (rsq == 0.0)
+        error->one(FLERR, "Pair style sdpd/quintic: atoms {} and {} are at the same position",
+                   tag[i], tag[j]);
+
+      const QuinticKernel &k = kernel(itype, jtype);
+      const double r = std::sqrt(rsq);
+      const double Fij = -k.fnorm * QuinticKernel::dw_over_q(r * k.inv_h);
+      const double sF = (idi + invd2[j]) * Fij;
+      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
+
+      // central part, multiplies (dx,dy,dz)
+      double fpair = SDPD::PairForce::conservative(Fij, pti, pterm[j]);
+      double fx, fy, fz;
+
+      if (FORM == VISCOUS_B) {
+        fpair += pf.viscous_B(sF, dx * dvx + dy * dvy + dz * dvz, rsq);
+        if (THERMAL) {
+          const SDPD::PairStream rng(useed, step, tag[i], tag[j]);
+          fpair += pf.random_B(sF, SDPD::gaussian_one(rng.bits.v[0], rng.bits.v[1]), r);
+        }
+        fx = fpair * dx;
+        fy = fpair * dy;
+        fz = fpair * dz;
+      } else {
+        const double cv = pf.viscous_A(sF);
+        fx = fpair * dx + cv * dvx;
+        fy = fpair * dy + cv * dvy;
+        fz = fpair * dz + cv * dvz;
+        if (THERMAL) {
+          // isotropic random vector: its covariance 2 kB T eta sF I is what the
+          // isotropic friction of form A requires (see the doc page)
+          const SDPD::PairStream rng(useed, step, tag[i], tag[j]);
+          double g1, g2, g3 = 0.0, g4;
+          SDPD::gaussian_pair(rng.bits.v[0], rng.bits.v[1], g1, g2);
+          if (dim == 3) SDPD::gaussian_pair(rng.bits.v[2], rng.bits.v[3], g3, g4);
+          const double amp = (tag[i] < tag[j] ? 1.0 : -1.0) * pf.random_A(sF);
+          fx += amp * g1;
+          fy += amp * g2;
+          fz += amp * g3;
+        }
+      }
+
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+      }
+      if (evflag) {
+        if (FORM == VISCOUS_B) ev_tally(i, j, nlocal, newton_pair, 0.0, 0.0, fpair, dx, dy, dz);
+        else ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+      }
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   acceleration time-step limit dt <= 0.25 sqrt(h/|a|_max), on check steps
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::check_acceleration()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double *const *const f = atom->f;
+  for (int i = 0; i < nall; i++)
+    for (int d = 0; d < 3; d++) fcheck[i][d] = f[i][d];
+  if (force->newton_pair) {
+    comm_mode = COMM_FORCE;
+    comm->reverse_comm(this, 3);
+  }
+
+  const int *const type = atom->type;
+  const double *const rmass = atom->rmass;
+  const double *const mass = atom->mass;
+  double amax_local = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    const double a2 = (fcheck[i][0] * fcheck[i][0] + fcheck[i][1] * fcheck[i][1] +
+                       fcheck[i][2] * fcheck[i][2]) / (m * m);
+    if (a2 > amax_local) amax_local = a2;
+  }
+  double amax;
+  MPI_Allreduce(&amax_local, &amax, 1, MPI_DOUBLE, MPI_MAX, world);
+  amax = std::sqrt(amax);
+  if (amax <= 0.0) return;
+
+  double hmin = HUGE_VAL;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) hmin = MIN(hmin, cut[i][j] / QuinticKernel::support);
+  const double dt_acc = 0.25 * std::sqrt(hmin / amax);
+  if (update->dt > dt_acc && !dt_warned && comm->me == 0) {
+    error->warning(FLERR,
+                   "Pair style sdpd/quintic: timestep {} exceeds the acceleration limit "
+                   "0.25 sqrt(h/|a|max) = {:.6g} at step {} (|a|max = {:.6g})",
+                   update->dt, dt_acc, update->ntimestep, amax);
+    dt_warned = 1;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   print the time-step limits at the start of each run
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::setup()
+{
+  double dt_visc = HUGE_VAL, dt_sound = HUGE_VAL;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      const double h = cut[i][j] / QuinticKernel::support;
+      const double rho_min = MIN(rho0[i], rho0[j]);
+      const double c_max = MAX(soundspeed[i], soundspeed[j]);
+      dt_visc = MIN(dt_visc, 0.125 * h * h * rho_min / viscosity);
+      dt_sound = MIN(dt_sound, 0.25 * h / c_max);
+    }
+  const double dt = update->dt;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "Pair style sdpd/quintic time-step limits: viscous {:.6g}, sound {:.6g}, "
+                   "acceleration checked every {} steps; timestep {:.6g}\n",
+                   dt_visc, dt_sound, check_every, dt);
+  if (dt > dt_visc)
+    error->warning(FLERR,
+                   "Pair style sdpd/quintic: timestep {} exceeds the viscous limit "
+                   "0.125 h^2 rho0/eta = {:.6g}", dt, dt_visc);
+  if (dt > dt_sound)
+    error->warning(FLERR,
+                   "Pair style sdpd/quintic: timestep {} exceeds the sound (CFL) limit "
+                   "0.25 h/c = {:.6g}", dt, dt_sound);
+  dt_warned = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDQuintic::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(cut, n + 1, n + 1, "pair:cut");
+  memory->create(rho0, n + 1, "pair:rho0");
+  memory->create(soundspeed, n + 1, "pair:soundspeed");
+  memory->create(eos_set, n + 1, "pair:eos_set");
+  for (int i = 0; i <= n; i++) {
+    eos_set[i] = 0;
+    rho0[i] = soundspeed[i] = 0.0;
+    for (int j = 0; j <= n; j++) {
+      setflag[i][j] = 0;
+      cut[i][j] = cutsq[i][j] = 0.0;
+    }
+  }
+  kernels.assign((n + 1) * (n + 1), QuinticKernel());
+}
+
+void PairSDPDQuintic::grow_peratom()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(numdens);
+  memory->destroy(massdens);
+  memory->destroy(pressure);
+  memory->destroy(pterm);
+  memory->destroy(invd2);
+  memory->destroy(fcheck);
+  memory->create(numdens, nmax, "pair:numdens");
+  memory->create(massdens, nmax, "pair:massdens");
+  memory->create(pressure, nmax, "pair:pressure");
+  memory->create(pterm, nmax, "pair:pterm");
+  memory->create(invd2, nmax, "pair:invd2");
+  memory->create(fcheck, nmax, 3, "pair:fcheck");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sdpd/quintic T eta seed [viscous A|B] [pb value] [check_every N]
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::settings(int narg, char **arg)
+{
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_style sdpd/quintic", error);
+
+  temperature = utils::numeric(FLERR, arg[0], false, lmp);
+  viscosity = utils::numeric(FLERR, arg[1], false, lmp);
+  seed = utils::inumeric(FLERR, arg[2], false, lmp);
+  if (temperature < 0.0)
+    error->all(FLERR, "Pair style sdpd/quintic: temperature must be >= 0, got {}", arg[0]);
+  if (viscosity <= 0.0)
+    error->all(FLERR, "Pair style sdpd/quintic: viscosity must be > 0, got {}", arg[1]);
+  if (seed <= 0) error->all(FLERR, "Pair style sdpd/quintic: seed must be > 0, got {}", arg[2]);
+
+  viscous_form = VISCOUS_B;
+  pback = 0.0;
+  check_every = 100;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (iarg + 1 >= narg)
+      utils::missing_cmd_args(FLERR, fmt::format("pair_style sdpd/quintic {}", arg[iarg]), error);
+    if (strcmp(arg[iarg], "viscous") == 0) {
+      if (strcmp(arg[iarg + 1], "A") == 0) viscous_form = VISCOUS_A;
+      else if (strcmp(arg[iarg + 1], "B") == 0) viscous_form = VISCOUS_B;
+      else
+        error->all(FLERR, "Pair style sdpd/quintic: viscous must be A or B, got {}",
+                   arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "pb") == 0) {
+      pback = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "check_every") == 0) {
+      check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (check_every < 0)
+        error->all(FLERR, "Pair style sdpd/quintic: check_every must be >= 0, got {}",
+                   arg[iarg + 1]);
+    } else {
+      error->all(FLERR, "Pair style sdpd/quintic: unknown keyword {}", arg[iarg]);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J rho0 c rc
+   rho0 and c belong to the types of the first range (the equation of state
+   is per particle), rc to the pairs I,J
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::coeff(int narg, char **arg)
+{
+  if (narg != 5)
+    error->all(FLERR, "Pair style sdpd/quintic: pair_coeff needs I J rho0 c rc, got {} arguments",
+               narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const double rho0_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double c_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double cut_one = utils::numeric(FLERR, arg[4], false, lmp);
+  if (rho0_one <= 0.0)
+    error->all(FLERR, "Pair style sdpd/quintic: rho0 must be > 0, got {}", arg[2]);
+  if (c_one <= 0.0)
+    error->all(FLERR, "Pair style sdpd/quintic: sound speed must be > 0, got {}", arg[3]);
+  if (cut_one <= 0.0)
+    error->all(FLERR, "Pair style sdpd/quintic: cutoff must be > 0, got {}", arg[4]);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    rho0[i] = rho0_one;
+    soundspeed[i] = c_one;
+    eos_set[i] = 1;
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      cut[i][j] = cut_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Pair style sdpd/quintic: pair_coeff {} {} sets no type pair "
+                             "(use I <= J)", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDQuintic::init_style()
+{
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Pair style sdpd/quintic needs ghost atom velocities: use comm_modify vel yes");
+  if (!atom->rmass_flag && !atom->mass_setflag)
+    error->all(FLERR, "Pair style sdpd/quintic: all atom masses must be set");
+  if (update->dt <= 0.0) error->all(FLERR, "Pair style sdpd/quintic: timestep must be > 0");
+
+  neighbor->add_request(this);
+
+  // random numbers are keyed on the tag pair: two periodic images of the same
+  // pair within the cutoff would draw the same numbers
+  double cutmax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j]) cutmax = MAX(cutmax, cut[i][j]);
+  if (temperature > 0.0) {
+    for (int d = 0; d < domain->dimension; d++)
+      if (domain->periodicity[d] && domain->prd[d] < 2.0 * cutmax && comm->me == 0)
+        error->warning(FLERR, "Pair style sdpd/quintic: box length {} in dimension {} is "
+                       "shorter than twice the cutoff {}: periodic images of a pair share "
+                       "random numbers", domain->prd[d], d, cutmax);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSDPDQuintic::init_one(int i, int j)
+{
+  if (!eos_set[i] || !eos_set[j])
+    error->all(FLERR, "Pair style sdpd/quintic: rho0 and c of type {} are not set "
+               "(give pair_coeff {} {} ...)", eos_set[i] ? j : i, eos_set[i] ? j : i,
+               eos_set[i] ? j : i);
+  if (setflag[i][j] == 0) {
+    if (!setflag[i][i] || !setflag[j][j])
+      error->all(FLERR, "Pair style sdpd/quintic: coefficients for types {} {} are not set", i, j);
+    cut[i][j] = mix_distance(cut[i][i], cut[j][j]);
+  }
+  cut[j][i] = cut[i][j];
+  const int n = atom->ntypes + 1;
+  kernels[i * n + j].set(cut[i][j], domain->dimension);
+  kernels[j * n + i] = kernels[i * n + j];
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSDPDQuintic::thermal_energy() const
+{
+  return force->boltz * temperature;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDQuintic::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&eos_set[i], sizeof(int), 1, fp);
+    fwrite(&rho0[i], sizeof(double), 1, fp);
+    fwrite(&soundspeed[i], sizeof(double), 1, fp);
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) fwrite(&cut[i][j], sizeof(double), 1, fp);
+    }
+  }
+}
+
+void PairSDPDQuintic::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) {
+      utils::sfread(FLERR, &eos_set[i], sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &rho0[i], sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &soundspeed[i], sizeof(double), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(&eos_set[i], 1, MPI_INT, 0, world);
+    MPI_Bcast(&rho0[i], 1, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&soundspeed[i], 1, MPI_DOUBLE, 0, world);
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) utils::sfread(FLERR, &cut[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&cut[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+  }
+}
+
+void PairSDPDQuintic::write_restart_settings(FILE *fp)
+{
+  fwrite(&temperature, sizeof(double), 1, fp);
+  fwrite(&viscosity, sizeof(double), 1, fp);
+  fwrite(&seed, sizeof(int), 1, fp);
+  fwrite(&viscous_form, sizeof(int), 1, fp);
+  fwrite(&pback, sizeof(double), 1, fp);
+  fwrite(&check_every, sizeof(int), 1, fp);
+  fwrite(&mix_flag, sizeof(int), 1, fp);
+}
+
+void PairSDPDQuintic::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &temperature, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &viscosity, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &seed, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &viscous_form, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &pback, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &check_every, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&temperature, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&viscosity, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&seed, 1, MPI_INT, 0, world);
+  MPI_Bcast(&viscous_form, 1, MPI_INT, 0, world);
+  MPI_Bcast(&pback, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&check_every, 1, MPI_INT, 0, world);
+  MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
+}
+
+void PairSDPDQuintic::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    utils::print(fp, "{} {:.16g} {:.16g} {:.16g}\n", i, rho0[i], soundspeed[i], cut[i][i]);
+}
+
+void PairSDPDQuintic::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      utils::print(fp, "{} {} {:.16g} {:.16g} {:.16g}\n", i, j, rho0[i], soundspeed[i], cut[i][j]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSDPDQuintic::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  for (int i = 0; i < n; i++) buf[i] = numdens[list[i]];
+  return n;
+}
+
+void PairSDPDQuintic::unpack_forward_comm(int n, int first, double *buf)
+{
+  for (int i = 0; i < n; i++) numdens[first + i] = buf[i];
+}
+
+int PairSDPDQuintic::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  if (comm_mode == COMM_DENSITY) {
+    for (int i = first; i < first + n; i++) buf[m++] = numdens[i];
+  } else {
+    for (int i = first; i < first + n; i++) {
+      buf[m++] = fcheck[i][0];
+      buf[m++] = fcheck[i][1];
+      buf[m++] = fcheck[i][2];
+    }
+  }
+  return m;
+}
+
+void PairSDPDQuintic::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  if (comm_mode == COMM_DENSITY) {
+    for (int i = 0; i < n; i++) numdens[list[i]] += buf[m++];
+  } else {
+    for (int i = 0; i < n; i++) {
+      fcheck[list[i]][0] += buf[m++];
+      fcheck[list[i]][1] += buf[m++];
+      fcheck[list[i]][2] += buf[m++];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairSDPDQuintic::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "viscosity") == 0) return (void *) &viscosity;
+  if (strcmp(name, "temperature") == 0) return (void *) &temperature;
+  if (strcmp(name, "pb") == 0) return (void *) &pback;
+  if (strcmp(name, "viscous_form") == 0) return (void *) &viscous_form;
+  dim = 1;
+  if (strcmp(name, "rho0") == 0) return (void *) rho0;
+  if (strcmp(name, "soundspeed") == 0) return (void *) soundspeed;
+  dim = 2;
+  if (strcmp(name, "cut") == 0) return (void *) cut;
+  return nullptr;
+}
+
+void *PairSDPDQuintic::extract_peratom(const char *name, int &ncol)
+{
+  ncol = 0;
+  if (strcmp(name, "density") == 0) return (void *) massdens;
+  if (strcmp(name, "number_density") == 0) return (void *) numdens;
+  if (strcmp(name, "pressure") == 0) return (void *) pressure;
+  return nullptr;
+}
+
+double PairSDPDQuintic::memory_usage()
+{
+  double bytes = Pair::memory_usage();
+  bytes += 5.0 * nmax * sizeof(double) + 3.0 * nmax * sizeof(double);
+  return bytes;
+}

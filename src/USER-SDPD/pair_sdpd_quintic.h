@@ -1,0 +1,97 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SDPD package for LAMMPS
+   pair_style sdpd/quintic: smoothed dissipative particle dynamics with the
+   quintic kernel, summation density and the Tait equation of state.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sdpd/quintic,PairSDPDQuintic);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SDPD_QUINTIC_H
+#define LMP_PAIR_SDPD_QUINTIC_H
+
+#include "pair.h"
+
+#include <vector>
+
+namespace SDPD {
+struct QuinticKernel;
+}
+
+namespace LAMMPS_NS {
+
+class PairSDPDQuintic : public Pair {
+ public:
+  PairSDPDQuintic(class LAMMPS *);
+  ~PairSDPDQuintic() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void setup() override;
+
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
+  void *extract(const char *, int &) override;
+  void *extract_peratom(const char *, int &) override;
+  double memory_usage() override;
+
+  enum ViscousForm { VISCOUS_A, VISCOUS_B };
+
+ protected:
+  // settings
+  double temperature;    // T (kB T = force->boltz * T)
+  double viscosity;      // dynamic viscosity eta
+  int seed;
+  int viscous_form;
+  double pback;          // background pressure pb
+  int check_every;       // steps between acceleration time-step checks (0 = off)
+
+  // per type
+  double *rho0, *soundspeed;
+  int *eos_set;
+  // per type pair
+  double **cut;
+  std::vector<SDPD::QuinticKernel> kernels;    // (ntypes+1)^2, index itype*(ntypes+1)+jtype
+
+  // per atom (local + ghost)
+  int nmax;
+  double *numdens;     // d_i = sum_j W_ij (self term included)
+  double *massdens;    // rho_i = m_i d_i
+  double *pressure;    // p_i
+  double *pterm;       // p_i / d_i^2
+  double *invd2;       // 1 / d_i^2
+  double **fcheck;     // pair forces gathered for the acceleration check
+
+  int comm_mode;       // what pack/unpack of comm carry
+  int dt_warned;
+
+  void allocate();
+  void grow_peratom();
+  void compute_density();
+  void update_eos_terms(int nall);
+  template <int FORM, int THERMAL> void compute_forces();
+  void check_acceleration();
+  double thermal_energy() const;
+  const SDPD::QuinticKernel &kernel(int itype, int jtype) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

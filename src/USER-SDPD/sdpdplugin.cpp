@@ -1,0 +1,31 @@
+/* ----------------------------------------------------------------------
+   USER-SDPD package for LAMMPS: plugin entry point, so that a LAMMPS built
+   with the PLUGIN package can use the styles with "plugin load sdpdplugin.so".
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+#include "version.h"
+
+#include "pair_sdpd_quintic.h"
+
+using namespace LAMMPS_NS;
+
+static Pair *sdpd_quintic_creator(LAMMPS *lmp)
+{
+  return new PairSDPDQuintic(lmp);
+}
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.handle = handle;
+  plugin.author = "USER-SDPD developers";
+
+  plugin.style = "pair";
+  plugin.name = "sdpd/quintic";
+  plugin.info = "USER-SDPD smoothed dissipative particle dynamics, quintic kernel";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &sdpd_quintic_creator;
+  (*register_plugin)(&plugin, lmp);
+}
