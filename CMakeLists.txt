@@ -23,7 +23,7 @@ set(FFT FFTW3 CACHE STRING "" FORCE)
 set(LAMMPS_EXCEPTIONS ON CACHE BOOL "")
 set(BUILD_SHARED_LIBS OFF CACHE BOOL "")
 # packages our styles use, and the ones the side-by-side benchmarks compare against
-foreach(pkg RIGID MOLECULE PLUGIN KSPACE DPD-SMOOTH SPH COLLOID RHEO BPM)
+foreach(pkg RIGID MOLECULE PLUGIN DPD-SMOOTH SPH COLLOID RHEO BPM)
   set(PKG_${pkg} ON CACHE BOOL "" FORCE)
 endforeach()
 find_program(CCACHE_PROGRAM ccache)

@@ -7,3 +7,93 @@ add_executable(test_sdpd_physics test_kernel.cpp test_eos.cpp test_random.cpp)
 target_include_directories(test_sdpd_physics PRIVATE ${SDPD_PACKAGE_DIR})
 target_link_libraries(test_sdpd_physics PRIVATE GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_sdpd_physics TEST_PREFIX "physics:")
+
+# ---- LAMMPS's force-style harness (unittest/force-styles of the LAMMPS tree),
+#      built against Debian's GoogleTest and libyaml ------------------------------
+list(APPEND CMAKE_MODULE_PATH ${LAMMPS_SOURCE_DIR}/cmake/Modules)
+find_package(YAML REQUIRED)
+set(HARNESS_DIR ${LAMMPS_SOURCE_DIR}/unittest/force-styles)
+set(SDPD_HARNESS_INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles)
+add_library(sdpd_style_tests STATIC ${HARNESS_DIR}/yaml_writer.cpp ${HARNESS_DIR}/error_stats.cpp
+            ${HARNESS_DIR}/test_config_reader.cpp ${HARNESS_DIR}/test_main.cpp)
+target_compile_definitions(sdpd_style_tests PRIVATE TEST_INPUT_FOLDER=${SDPD_HARNESS_INPUTS})
+target_include_directories(sdpd_style_tests PUBLIC ${HARNESS_DIR} ${LAMMPS_SOURCE_DIR}/src
+                           ${LAMMPS_SOURCE_DIR}/unittest ${YAML_INCLUDE_DIRS})
+target_link_libraries(sdpd_style_tests PUBLIC GTest::gmock GTest::gtest lammps ${YAML_LIBRARIES})
+
+add_executable(test_pair_style ${HARNESS_DIR}/test_pair_style.cpp)
+target_link_libraries(test_pair_style PRIVATE sdpd_style_tests)
+add_executable(test_fix_timestep ${HARNESS_DIR}/test_fix_timestep.cpp)
+target_link_libraries(test_fix_timestep PRIVATE sdpd_style_tests)
+
+file(GLOB SDPD_PAIR_YAML CONFIGURE_DEPENDS ${SDPD_HARNESS_INPUTS}/*-pair-*.yaml)
+foreach(yaml ${SDPD_PAIR_YAML})
+  get_filename_component(name ${yaml} NAME_WE)
+  add_test(NAME harness:${name} COMMAND test_pair_style ${yaml}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+file(GLOB SDPD_FIX_YAML CONFIGURE_DEPENDS ${SDPD_HARNESS_INPUTS}/fix-timestep-*.yaml)
+foreach(yaml ${SDPD_FIX_YAML})
+  get_filename_component(name ${yaml} NAME_WE)
+  add_test(NAME harness:${name} COMMAND test_fix_timestep ${yaml}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
+
+# ---- error messages for bad input (each must be a clear LAMMPS ERROR) -----------
+set(INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+function(sdpd_error_test name pair coeff regex)
+  set(extra ${ARGN})
+  add_test(NAME error:${name}
+           COMMAND lmp -log none -echo none -in ${INPUTS}/in.fluid-base
+                   -var pair "${pair}" -var coeff "${coeff}" -var dt 0.001 -var nrun 1
+                   -var ghostvel yes ${extra})
+  set_tests_properties(error:${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+sdpd_error_test(viscosity "sdpd/quintic 0 -1 5" "1 1 1 10 0.3"
+                "ERROR: Pair style sdpd/quintic: viscosity must be > 0, got -1")
+sdpd_error_test(temperature "sdpd/quintic -2 1 5" "1 1 1 10 0.3"
+                "ERROR: Pair style sdpd/quintic: temperature must be >= 0, got -2")
+sdpd_error_test(seed "sdpd/quintic 0 1 0" "1 1 1 10 0.3"
+                "ERROR: Pair style sdpd/quintic: seed must be > 0, got 0")
+sdpd_error_test(form "sdpd/quintic 0 1 5 viscous C" "1 1 1 10 0.3"
+                "ERROR: Pair style sdpd/quintic: viscous must be A or B, got C")
+sdpd_error_test(keyword "sdpd/quintic 0 1 5 foo 1" "1 1 1 10 0.3"
+                "ERROR: Pair style sdpd/quintic: unknown keyword foo")
+sdpd_error_test(rho0 "sdpd/quintic 0 1 5" "1 1 0 10 0.3"
+                "ERROR: Pair style sdpd/quintic: rho0 must be > 0, got 0")
+sdpd_error_test(soundspeed "sdpd/quintic 0 1 5" "1 1 1 -3 0.3"
+                "ERROR: Pair style sdpd/quintic: sound speed must be > 0, got -3")
+sdpd_error_test(cutoff "sdpd/quintic 0 1 5" "1 1 1 10 0"
+                "ERROR: Pair style sdpd/quintic: cutoff must be > 0, got 0")
+sdpd_error_test(ncoeff "sdpd/quintic 0 1 5" "1 1 1 10"
+                "ERROR: Pair style sdpd/quintic: pair_coeff needs I J rho0 c rc, got 4 arguments")
+sdpd_error_test(ghostvel "sdpd/quintic 0 1 5" "1 1 1 10 0.3"
+                "ERROR: Pair style sdpd/quintic needs ghost atom velocities: use comm_modify vel yes"
+                -var ghostvel no)
+# physically dubious: time step above the viscous and sound limits gives warnings
+sdpd_error_test(dt-warning "sdpd/quintic 0 1 5" "1 1 1 10 0.3"
+                "WARNING: Pair style sdpd/quintic: timestep 0.5 exceeds the viscous limit.*WARNING: Pair style sdpd/quintic: timestep 0.5 exceeds the sound"
+                -var dt 0.5)
+
+# ---- plugin: load sdpdplugin.so into lmp and run ------------------------------
+add_test(NAME plugin:load
+         COMMAND lmp -log none -echo none -in ${INPUTS}/in.plugin -var plugin $<TARGET_FILE:sdpdplugin>
+                 -var input_dir ${INPUTS} -var pair "sdpd/quintic 0 1 5" -var coeff "1 1 1 10 0.3"
+                 -var dt 0.0001 -var nrun 10 -var ghostvel yes)
+set_tests_properties(plugin:load PROPERTIES
+  PASS_REGULAR_EXPRESSION "pair style plugin sdpd/quintic.*Loop time"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
+# ---- validation, quick forms (tools/validate --quick CASE) ----------------------
+foreach(case tgv2d shearwave3d thermal momentum decomposition)
+  add_test(NAME validate-quick:${case}
+           COMMAND /usr/bin/python3 ${SDPD_DIR}/tools/validate --quick ${case}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/validate-quick)
+  set_tests_properties(validate-quick:${case} PROPERTIES ENVIRONMENT "SDPD_LMP=$<TARGET_FILE:lmp>"
+                       FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
+endforeach()
+
+# ---- legacy make: Install.sh copies the package files into src/ and removes them
+add_test(NAME legacy:install-sh
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_install_sh.sh ${SDPD_PACKAGE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/legacy-make)

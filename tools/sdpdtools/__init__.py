@@ -1,0 +1,1 @@
+"""Helpers shared by the USER-SDPD tools (validation, benchmarks, analysis)."""

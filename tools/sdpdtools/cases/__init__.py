@@ -1,0 +1,1 @@
+"""Validation cases. Each module defines NAME, SUMMARY, quick(out, v) and full(out, v)."""

@@ -1,0 +1,88 @@
+"""Thermal equilibrium (T > 0) in 2D and 3D: equipartition <v^2> = D kB T/(rho0 V),
+Maxwell-Boltzmann velocity distribution (kurtosis 3 and histogram), mean density rho0."""
+import os
+import numpy as np
+
+from ..lammps import TOP, run, read_fix_ave_time
+
+NAME = "thermal"
+SUMMARY = "thermal equilibrium 2D/3D: <v^2> (2 %), velocity kurtosis (2 %), mean density (0.5 %)"
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.thermal")
+SETUPS = {2: dict(n=30, dx=0.1, T=1e-4), 3: dict(n=12, dx=0.1, T=1e-5)}
+
+
+def read_histogram(path):
+    """fix ave/histo mode vector file: bin centres and counts of the last block."""
+    rows, block = [], []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                continue
+            parts = line.split()
+            if len(parts) == 4 and block:
+                rows = block
+                block = []
+            elif len(parts) == 4:
+                continue
+            else:
+                block.append([float(p) for p in parts])
+    rows = block or rows
+    arr = np.array(rows)
+    return arr[:, 1], arr[:, 2]
+
+
+def block_error(path):
+    """Standard error of <v^2> from the block averages (blocks of 1000 steps)."""
+    b = read_fix_ave_time(path)[:, 1]
+    return b.std(ddof=1) / np.sqrt(len(b)) / b.mean() * 100
+
+
+def one(dim, work, v, case, nrun, neq, limit_v2, limit_kurt, limit_rho, viscous="B"):
+    s = SETUPS[dim]
+    wd = os.path.join(work, f"{dim}d{viscous}")
+    run(SCRIPT, wd, dict(dim=dim, nrun=nrun, neq=neq, viscous=viscous, **s))
+    avg = read_fix_ave_time(os.path.join(wd, "averages.dat"))[-1]
+    v2, vx2, vx4, rho = avg[1], avg[2], avg[3], avg[4]
+    mass = s["dx"] ** dim
+    v2_ref = dim * s["T"] / mass
+    err_se = block_error(os.path.join(wd, "blocks.dat"))
+    v.check(case, v2, v2_ref, limit_v2, what=f"{dim}D form {viscous} <v^2> (block s.e. {err_se:.2g}%)")
+    v.check(case, vx4 / vx2 ** 2, 3.0, limit_kurt, what=f"{dim}D form {viscous} velocity kurtosis")
+    v.check(case, rho, 1.0, limit_rho, what=f"{dim}D form {viscous} mean density")
+    return wd, v2_ref / dim
+
+
+def quick(work, v):
+    for dim in (2, 3):
+        one(dim, work, v, NAME + "-quick", nrun=4000, neq=1000, limit_v2=4.0, limit_kurt=4.0,
+            limit_rho=0.5)
+
+
+def full(work, v):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 4, figsize=(16, 4))
+    k = 0
+    for dim in (2, 3):
+        for form in ("B", "A"):
+            wd, vx2_ref = one(dim, work, v, NAME, nrun=40000, neq=5000, limit_v2=2.0,
+                              limit_kurt=2.0, limit_rho=0.5, viscous=form)
+            centres, counts = read_histogram(os.path.join(wd, "histogram.dat"))
+            width = centres[1] - centres[0]
+            pdf = counts / (counts.sum() * width)
+            x = np.linspace(centres[0], centres[-1], 400)
+            ax = axes[k]
+            ax.semilogy(centres, pdf, "o", ms=3, label="SDPD")
+            ax.semilogy(x, np.exp(-x ** 2 / (2 * vx2_ref)) / np.sqrt(2 * np.pi * vx2_ref), "k-",
+                        label="Maxwell-Boltzmann")
+            ax.set_title(f"{dim}D, viscous form {form}")
+            ax.set_xlabel("v_x")
+            ax.legend(fontsize=8)
+            k += 1
+    axes[0].set_ylabel("PDF")
+    fig.tight_layout()
+    out = os.path.join(TOP, "examples", "validation", NAME, "results", "velocity_pdf.png")
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)

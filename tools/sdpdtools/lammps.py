@@ -1,0 +1,98 @@
+"""Running LAMMPS (build/lmp) and reading what it writes."""
+import os
+import re
+import shutil
+import subprocess
+import numpy as np
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def lmp_binary():
+    """The lmp executable: $SDPD_LMP, else build/lmp (or $SDPD_BUILD_DIR/lmp)."""
+    path = os.environ.get("SDPD_LMP") or os.path.join(
+        os.environ.get("SDPD_BUILD_DIR", os.path.join(TOP, "build")), "lmp")
+    if not os.access(path, os.X_OK):
+        raise SystemExit(f"error: no LAMMPS executable at {path}: run tools/setup first "
+                         "(or set SDPD_LMP)")
+    return path
+
+
+def mpirun_prefix(nprocs):
+    if nprocs <= 1:
+        return []
+    mpirun = shutil.which("mpirun")
+    if not mpirun:
+        raise SystemExit("error: mpirun not found (Debian package openmpi-bin)")
+    return [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)]
+
+
+def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=None):
+    """Run one LAMMPS input in workdir with -var NAME VALUE pairs; return the log text."""
+    os.makedirs(workdir, exist_ok=True)
+    cmd = mpirun_prefix(nprocs) + [lmp_binary(), "-in", os.path.abspath(script), "-log", log,
+                                   "-echo", "none", "-screen", "none", "-nocite"]
+    for name, value in (variables or {}).items():
+        cmd += ["-var", name, str(value)]
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
+    logpath = os.path.join(workdir, log)
+    text = open(logpath).read() if os.path.exists(logpath) else ""
+    if proc.returncode != 0 or "ERROR" in text:
+        err = [l for l in text.splitlines() if "ERROR" in l]
+        raise RuntimeError(f"LAMMPS failed in {workdir} ({' '.join(cmd)}):\n"
+                           + "\n".join(err or [proc.stderr[-2000:]]))
+    return text
+
+
+def thermo_blocks(logtext):
+    """All thermo tables of a log, as lists of dicts column -> numpy array."""
+    blocks, lines = [], logtext.splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].strip().startswith("Step") and re.match(r"^\s*Step\s", lines[i]):
+            cols = lines[i].split()
+            rows = []
+            i += 1
+            while i < len(lines):
+                parts = lines[i].split()
+                if len(parts) != len(cols):
+                    break
+                try:
+                    rows.append([float(p) for p in parts])
+                except ValueError:
+                    break
+                i += 1
+            if rows:
+                arr = np.array(rows)
+                blocks.append({c: arr[:, k] for k, c in enumerate(cols)})
+        else:
+            i += 1
+    return blocks
+
+
+def read_fix_ave_time(path):
+    """Rows of a fix ave/time file (comment lines skipped) as a 2-D array."""
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            rows.append([float(x) for x in line.split()])
+    if not rows:
+        raise ValueError(f"{path}: no data rows")
+    return np.array(rows)
+
+
+def read_dump_sorted(path):
+    """Last snapshot of a 'dump custom ... id x y z' file, sorted by id: (ids, xyz)."""
+    with open(path) as f:
+        lines = f.readlines()
+    starts = [k for k, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
+    if not starts:
+        raise ValueError(f"{path}: not a LAMMPS dump")
+    blk = lines[starts[-1]:]
+    n = int(blk[3])
+    header = blk[8].split()[2:]
+    data = np.array([[float(x) for x in l.split()] for l in blk[9:9 + n]])
+    data = data[np.argsort(data[:, header.index("id")])]
+    return data[:, header.index("id")], data[:, [header.index(c) for c in ("x", "y", "z")]]

@@ -1,0 +1,47 @@
+"""The one-line verdict every validation case prints, and result files."""
+import os
+
+
+class Verdicts:
+    def __init__(self):
+        self.lines = []
+        self.failed = 0
+
+    def check(self, case, measured, reference, limit_pct, what="", error_pct=None, fmt=".6g"):
+        """CASE: measured X, reference Y, error Z% (limit L%) PASS|FAIL"""
+        if error_pct is None:
+            error_pct = 100.0 * abs(measured - reference) / abs(reference)
+        ok = error_pct <= limit_pct
+        self.failed += not ok
+        label = f"{case}{' ' + what if what else ''}"
+        line = (f"{label}: measured {measured:{fmt}}, reference {reference:{fmt}}, "
+                f"error {error_pct:.3g}% (limit {limit_pct:g}%) {'PASS' if ok else 'FAIL'}")
+        print(line, flush=True)
+        self.lines.append(line)
+        return ok
+
+    def check_abs(self, case, measured, limit, what=""):
+        """For quantities whose reference is 0: measured X, reference 0, limit L."""
+        ok = abs(measured) <= limit
+        self.failed += not ok
+        label = f"{case}{' ' + what if what else ''}"
+        line = (f"{label}: measured {measured:.3g}, reference 0, error {abs(measured):.3g} "
+                f"(limit {limit:.3g}) {'PASS' if ok else 'FAIL'}")
+        print(line, flush=True)
+        self.lines.append(line)
+        return ok
+
+    def write(self, path):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w") as f:
+            f.write("\n".join(self.lines) + "\n")
+
+    def check_decreasing(self, case, errors_pct, what="convergence", slack=1.05):
+        """Errors must not grow under refinement (within a 5 % slack for round-off)."""
+        ok = all(e2 <= e1 * slack for e1, e2 in zip(errors_pct, errors_pct[1:]))
+        self.failed += not ok
+        seq = " > ".join(f"{e:.3g}%" for e in errors_pct)
+        line = f"{case} {what}: measured errors {seq}, reference decreasing {'PASS' if ok else 'FAIL'}"
+        print(line, flush=True)
+        self.lines.append(line)
+        return ok
