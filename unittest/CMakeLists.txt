@@ -45,8 +45,7 @@ function(sdpd_error_test name pair coeff regex)
   set(extra ${ARGN})
   add_test(NAME error:${name}
            COMMAND lmp -log none -echo none -in ${INPUTS}/in.fluid-base
-                   -var pair "${pair}" -var coeff "${coeff}" -var dt 0.001 -var nrun 1
-                   -var ghostvel yes ${extra})
+                   -var pair "${pair}" -var coeff "${coeff}" ${extra})
   set_tests_properties(error:${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
 endfunction()
 sdpd_error_test(viscosity "sdpd/quintic 0 -1 5" "1 1 1 10 0.3"
@@ -79,7 +78,7 @@ sdpd_error_test(dt-warning "sdpd/quintic 0 1 5" "1 1 1 10 0.3"
 add_test(NAME plugin:load
          COMMAND lmp -log none -echo none -in ${INPUTS}/in.plugin -var plugin $<TARGET_FILE:sdpdplugin>
                  -var input_dir ${INPUTS} -var pair "sdpd/quintic 0 1 5" -var coeff "1 1 1 10 0.3"
-                 -var dt 0.0001 -var nrun 10 -var ghostvel yes)
+                 -var dt 0.0001 -var nrun 10)
 set_tests_properties(plugin:load PROPERTIES
   PASS_REGULAR_EXPRESSION "pair style plugin sdpd/quintic.*Loop time"
   FAIL_REGULAR_EXPRESSION "ERROR")
