@@ -84,7 +84,7 @@ def read_fix_ave_time(path):
 
 
 def read_dump_sorted(path):
-    """Last snapshot of a 'dump custom ... id x y z' file, sorted by id: (ids, xyz)."""
+    """Last snapshot of a dump custom file with id and x y z (or xu yu zu), sorted by id."""
     with open(path) as f:
         lines = f.readlines()
     starts = [k for k, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
@@ -95,4 +95,4 @@ def read_dump_sorted(path):
     header = blk[8].split()[2:]
     data = np.array([[float(x) for x in l.split()] for l in blk[9:9 + n]])
     data = data[np.argsort(data[:, header.index("id")])]
-    return data[:, header.index("id")], data[:, [header.index(c) for c in ("x", "y", "z")]]
+    return data[:, header.index("id")], data[:, [header.index(c) for c in (("xu", "yu", "zu") if "xu" in header else ("x", "y", "z"))]]

@@ -10,12 +10,20 @@ SUMMARY = "1/2/4 ranks: T = 0 positions agree to 1e-10 after 1000 steps, T > 0 a
 SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.decomposition")
 
 
+def initial_state(work):
+    """One data file for all runs: create_atoms numbers atoms by processor grid."""
+    wd = os.path.join(work, "initial")
+    run(SCRIPT, wd, dict(make_data="yes"))
+    return os.path.join(wd, "initial.data")
+
+
 def max_difference(work, T, nrun, form, ranks=(1, 2, 4)):
+    data = initial_state(work)
     ref = None
     worst = 0.0
     for np_ in ranks:
         wd = os.path.join(work, f"T{T}_{form}_np{np_}")
-        run(SCRIPT, wd, dict(T=T, nrun=nrun, viscous=form), nprocs=np_)
+        run(SCRIPT, wd, dict(T=T, nrun=nrun, viscous=form, data=data), nprocs=np_)
         ids, xyz = read_dump_sorted(os.path.join(wd, "final.dump"))
         if ref is None:
             ref = xyz

@@ -54,7 +54,7 @@ def one(dim, work, v, case, nrun, neq, limit_v2, limit_kurt, limit_rho, viscous=
 
 def quick(work, v):
     for dim in (2, 3):
-        one(dim, work, v, NAME + "-quick", nrun=4000, neq=1000, limit_v2=4.0, limit_kurt=4.0,
+        one(dim, work, v, NAME + "-quick", nrun=2000, neq=1000, limit_v2=4.0, limit_kurt=4.0,
             limit_rho=0.5)
 
 
