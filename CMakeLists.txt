@@ -32,11 +32,11 @@ if(CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM} CACHE STRING "")
 endif()
 
-option(SDPD_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-if(SDPD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+# AddressSanitizer + UndefinedBehaviorSanitizer on the package and its tests;
+# the LAMMPS core stays uninstrumented (and so comes from ccache).
+option(SDPD_SANITIZE "Instrument USER-SDPD and its tests with ASan + UBSan" OFF)
+set(SDPD_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
 
 # Our styles are registered with LAMMPS's style-header generator right after
 # LAMMPS's project() call, so the generated style_*.h headers list them.
@@ -47,6 +47,11 @@ set(CMAKE_PROJECT_lammps_INCLUDE ${SDPD_DIR}/cmake/register-user-sdpd.cmake)
 add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
 
 target_sources(lammps PRIVATE ${SDPD_SOURCES})
+if(SDPD_SANITIZE)
+  set_source_files_properties(${SDPD_SOURCES} TARGET_DIRECTORY lammps
+                              PROPERTIES COMPILE_OPTIONS "${SDPD_SANITIZE_FLAGS}")
+  target_link_options(lmp PRIVATE -fsanitize=address,undefined)
+endif()
 target_include_directories(lammps PRIVATE ${SDPD_PACKAGE_DIR})
 # LAMMPS 4Feb2025 finds Debian's LAPACK for RHEO but does not link it (it only
 # does so for ELECTRODE/ML-POD); the bundled linalg is absent from Debian's source.

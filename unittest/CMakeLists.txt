@@ -7,6 +7,10 @@ add_executable(test_sdpd_physics test_kernel.cpp test_eos.cpp test_random.cpp)
 target_include_directories(test_sdpd_physics PRIVATE ${SDPD_PACKAGE_DIR})
 target_link_libraries(test_sdpd_physics PRIVATE GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_sdpd_physics TEST_PREFIX "physics:")
+if(SDPD_SANITIZE)
+  target_compile_options(test_sdpd_physics PRIVATE ${SDPD_SANITIZE_FLAGS})
+  target_link_options(test_sdpd_physics PRIVATE -fsanitize=address,undefined)
+endif()
 
 # ---- LAMMPS's force-style harness (unittest/force-styles of the LAMMPS tree),
 #      built against Debian's GoogleTest and libyaml ------------------------------
@@ -25,6 +29,10 @@ add_executable(test_pair_style ${HARNESS_DIR}/test_pair_style.cpp)
 target_link_libraries(test_pair_style PRIVATE sdpd_style_tests)
 add_executable(test_fix_timestep ${HARNESS_DIR}/test_fix_timestep.cpp)
 target_link_libraries(test_fix_timestep PRIVATE sdpd_style_tests)
+if(SDPD_SANITIZE)
+  target_link_options(test_pair_style PRIVATE -fsanitize=address,undefined)
+  target_link_options(test_fix_timestep PRIVATE -fsanitize=address,undefined)
+endif()
 
 file(GLOB SDPD_PAIR_YAML CONFIGURE_DEPENDS ${SDPD_HARNESS_INPUTS}/*-pair-*.yaml)
 foreach(yaml ${SDPD_PAIR_YAML})

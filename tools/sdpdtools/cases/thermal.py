@@ -12,22 +12,21 @@ SETUPS = {2: dict(n=30, dx=0.1, T=1e-4), 3: dict(n=12, dx=0.1, T=1e-5)}
 
 
 def read_histogram(path):
-    """fix ave/histo mode vector file: bin centres and counts of the last block."""
-    rows, block = [], []
+    """Last block of a fix ave/histo file: (bin centres, counts). A block starts with
+    a 6-field line (step nbins total missing min max), then one 4-field line per bin."""
+    blocks = []
     with open(path) as f:
         for line in f:
-            if line.startswith("#"):
-                continue
             parts = line.split()
-            if len(parts) == 4 and block:
-                rows = block
-                block = []
-            elif len(parts) == 4:
+            if line.startswith("#") or not parts:
                 continue
-            else:
-                block.append([float(p) for p in parts])
-    rows = block or rows
-    arr = np.array(rows)
+            if len(parts) == 6:
+                blocks.append([])
+            elif len(parts) == 4 and blocks:
+                blocks[-1].append([float(p) for p in parts])
+    if not blocks or not blocks[-1]:
+        raise ValueError(f"{path}: no histogram block")
+    arr = np.array(blocks[-1])
     return arr[:, 1], arr[:, 2]
 
 
