@@ -36,8 +36,8 @@ void pair_force(const SDPD::PairForce &pf, bool formB, const double del[3], cons
   const double r = std::sqrt(rsq);
   double fpair = SDPD::PairForce::conservative(F, pti, ptj);
   if (formB) {
-    fpair += pf.viscous_B(sF, del[0] * dv[0] + del[1] * dv[1] + del[2] * dv[2], rsq);
-    fpair += pf.random_B(sF, theta, r);
+    fpair += pf.viscous_B(sF, del[0] * dv[0] + del[1] * dv[1] + del[2] * dv[2], 1.0 / rsq);
+    fpair += pf.random_B(sF, theta, 1.0 / r);
     for (int d = 0; d < 3; ++d) out[d] = fpair * del[d];
   } else {
     for (int d = 0; d < 3; ++d)

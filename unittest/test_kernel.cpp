@@ -55,7 +55,8 @@ TEST(QuinticKernel, ShapeValues)
   EXPECT_DOUBLE_EQ(QuinticKernel::w(1.0), 26.0);    // 32 - 6
   EXPECT_DOUBLE_EQ(QuinticKernel::w(2.0), 1.0);
   EXPECT_DOUBLE_EQ(QuinticKernel::w(3.0), 0.0);
-  EXPECT_DOUBLE_EQ(QuinticKernel::w(3.5), 0.0);
+  EXPECT_DOUBLE_EQ(QuinticKernel(3.0, 2).W(3.5), 0.0);
+  EXPECT_DOUBLE_EQ(QuinticKernel(3.0, 3).F(3.0), 0.0);
 }
 
 TEST(QuinticKernel, DerivativeMatchesFiniteDifference)
@@ -99,4 +100,13 @@ TEST(QuinticKernel, SecondMomentOfGradient)
           piece * k.h, (piece + 1) * k.h);
     EXPECT_NEAR(s, -dim, 1e-10) << "dim " << dim;
   }
+}
+
+TEST(QuinticKernel, FastQuotientAgreesWithExact)
+{
+  // the pair loops use dw(q)/q; it must agree with the expanded form where pairs live
+  for (double q = 0.05; q < 3.0; q += 0.0137)
+    EXPECT_NEAR(QuinticKernel::dw(q) / q, QuinticKernel::dw_over_q(q),
+                1e-13 * std::fabs(QuinticKernel::dw_over_q(q)) / q + 1e-13)
+        << "q = " << q;
 }

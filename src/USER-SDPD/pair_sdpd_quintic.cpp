@@ -94,9 +94,9 @@ PairSDPDQuintic::~PairSDPDQuintic()
 
 /* ---------------------------------------------------------------------- */
 
-const QuinticKernel &PairSDPDQuintic::kernel(int itype, int jtype) const
+const QuinticKernel *PairSDPDQuintic::kernel_row(int itype) const
 {
-  return kernels[itype * (atom->ntypes + 1) + jtype];
+  return kernels.data() + itype * (atom->ntypes + 1);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -148,15 +148,17 @@ void PairSDPDQuintic::compute_density()
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    double di = kernel(itype, itype).wnorm * w0;
+    const QuinticKernel *const krow = kernel_row(itype);
+    const double *const cutsqi = cutsq[itype];
+    double di = krow[itype].wnorm * w0;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const int jtype = type[j];
-      if (rsq >= cutsq[itype][jtype]) continue;
-      const QuinticKernel &k = kernel(itype, jtype);
+      if (rsq >= cutsqi[jtype]) continue;
+      const QuinticKernel &k = krow[jtype];
       const double wij = k.wnorm * QuinticKernel::w(std::sqrt(rsq) * k.inv_h);
       di += wij;
       if (newton_pair || j < nlocal) numdens[j] += wij;
@@ -209,6 +211,7 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
 
   const SDPD::PairForce pf(dim, viscosity, thermal_energy(), update->dt);
   const uint32_t useed = uint32_t(seed);
+  const SDPD::Ziggurat &zig = SDPD::Ziggurat::table();
   const bigint step = update->ntimestep;
 
   const int inum = list->inum;
@@ -222,6 +225,8 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const double pti = pterm[i], idi = invd2[i];
+    const QuinticKernel *const krow = kernel_row(itype);
+    const double *const cutsqi = cutsq[itype];
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
@@ -231,14 +236,16 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const int jtype = type[j];
-      if (rsq >= cutsq[itype][jtype]) continue;
+      if (rsq >= cutsqi[jtype]) continue;
       if (rsq == 0.0)
         error->one(FLERR, "Pair style sdpd/quintic: atoms {} and {} are at the same position",
                    tag[i], tag[j]);
 
-      const QuinticKernel &k = kernel(itype, jtype);
+      const QuinticKernel &k = krow[jtype];
       const double r = std::sqrt(rsq);
-      const double Fij = -k.fnorm * QuinticKernel::dw_over_q(r * k.inv_h);
+      const double inv_r = 1.0 / r;
+      // F = -W'/r = -fnorm w'(q)/q with 1/q = h/r (one division per pair)
+      const double Fij = -k.fnorm * QuinticKernel::dw(r * k.inv_h) * k.h * inv_r;
       const double sF = (idi + invd2[j]) * Fij;
       const double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
 
@@ -247,11 +254,10 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
       double fx, fy, fz;
 
       if (FORM == VISCOUS_B) {
-        fpair += pf.viscous_B(sF, dx * dvx + dy * dvy + dz * dvz, rsq);
-        if (THERMAL) {
-          const SDPD::PairStream rng(useed, step, tag[i], tag[j]);
-          fpair += pf.random_B(sF, SDPD::gaussian_one(rng.bits.v[0], rng.bits.v[1]), r);
-        }
+        fpair += pf.viscous_B(sF, dx * dvx + dy * dvy + dz * dvz, inv_r * inv_r);
+        if (THERMAL)
+          fpair += pf.random_B(
+              sF, SDPD::PairStream::first_gaussian(zig, useed, step, tag[i], tag[j]), inv_r);
         fx = fpair * dx;
         fy = fpair * dy;
         fz = fpair * dz;
@@ -262,15 +268,13 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
         fz = fpair * dz + cv * dvz;
         if (THERMAL) {
           // isotropic random vector: its covariance 2 kB T eta sF I is what the
-          // isotropic friction of form A requires (see the doc page)
-          const SDPD::PairStream rng(useed, step, tag[i], tag[j]);
-          double g1, g2, g3 = 0.0, g4;
-          SDPD::gaussian_pair(rng.bits.v[0], rng.bits.v[1], g1, g2);
-          if (dim == 3) SDPD::gaussian_pair(rng.bits.v[2], rng.bits.v[3], g3, g4);
+          // isotropic friction of form A requires (see the doc page); it belongs
+          // to the pair ordered by tag, hence the sign
+          SDPD::PairStream rng(useed, step, tag[i], tag[j]);
           const double amp = (tag[i] < tag[j] ? 1.0 : -1.0) * pf.random_A(sF);
-          fx += amp * g1;
-          fy += amp * g2;
-          fz += amp * g3;
+          fx += amp * rng.gaussian();
+          fy += amp * rng.gaussian();
+          if (dim == 3) fz += amp * rng.gaussian();
         }
       }
 

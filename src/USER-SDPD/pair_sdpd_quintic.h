@@ -88,7 +88,7 @@ class PairSDPDQuintic : public Pair {
   template <int FORM, int THERMAL> void compute_forces();
   void check_acceleration();
   double thermal_energy() const;
-  const SDPD::QuinticKernel &kernel(int itype, int jtype) const;
+  const SDPD::QuinticKernel *kernel_row(int itype) const;    // kernels of (itype, *)
 };
 
 }    // namespace LAMMPS_NS

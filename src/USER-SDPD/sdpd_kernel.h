@@ -17,34 +17,32 @@ struct QuinticKernel {
   // normalisation constants: integral of W over the plane / space is exactly 1
   static constexpr double sigma(int dim) { return dim == 3 ? 1.0 / (120.0 * pi) : 7.0 / (478.0 * pi); }
 
-  // dimensionless shape w(q)
+  // dimensionless shape w(q) for 0 <= q < 3, written without branches (the pair
+  // loops see q in random order, so branches would mispredict)
+  static inline double positive(double x) { return x > 0.0 ? x : 0.0; }    // maxsd, no libm call
+
   static inline double w(double q)
   {
-    if (q >= 3.0) return 0.0;
-    const double a = 3.0 - q, a2 = a * a, r = a2 * a2 * a;
-    if (q >= 2.0) return r;
-    const double b = 2.0 - q, b2 = b * b, s = b2 * b2 * b;
-    if (q >= 1.0) return r - 6.0 * s;
-    const double c = 1.0 - q, c2 = c * c;
-    return r - 6.0 * s + 15.0 * c2 * c2 * c;
+    const double a = 3.0 - q, b = positive(2.0 - q), c = positive(1.0 - q);
+    const double a2 = a * a, b2 = b * b, c2 = c * c;
+    return a2 * a2 * a - 6.0 * b2 * b2 * b + 15.0 * c2 * c2 * c;
   }
 
-  // w'(q)/q, finite at q = 0 (the inner piece is expanded to avoid 0/0)
+  // w'(q) for 0 <= q < 3, branch-free
+  static inline double dw(double q)
+  {
+    const double a = 3.0 - q, b = positive(2.0 - q), c = positive(1.0 - q);
+    const double a2 = a * a, b2 = b * b, c2 = c * c;
+    return -5.0 * (a2 * a2 - 6.0 * b2 * b2 + 15.0 * c2 * c2);
+  }
+
+  // w'(q)/q, finite at q = 0 (the inner piece is expanded to avoid 0/0);
+  // the pair loops use dw(q)/q instead, which loses only ~1e-15/q relative
   static inline double dw_over_q(double q)
   {
-    if (q >= 3.0) return 0.0;
     if (q < 1.0) return -120.0 + q * q * (120.0 - 50.0 * q);
-    const double a = 3.0 - q, a2 = a * a;
-    double d = a2 * a2;
-    if (q < 2.0) {
-      const double b = 2.0 - q, b2 = b * b;
-      d -= 6.0 * b2 * b2;
-    }
-    return -5.0 * d / q;
+    return dw(q) / q;
   }
-
-  // w'(q)
-  static inline double dw(double q) { return q * dw_over_q(q); }
 
   double h = 1.0;        // smoothing length r_c / 3
   double inv_h = 1.0;
@@ -64,10 +62,10 @@ struct QuinticKernel {
     fnorm = wnorm * inv_h * inv_h;
   }
 
-  double W(double r) const { return wnorm * w(r * inv_h); }
-  double dWdr(double r) const { return wnorm * inv_h * dw(r * inv_h); }
+  double W(double r) const { return r < support * h ? wnorm * w(r * inv_h) : 0.0; }
+  double dWdr(double r) const { return r < support * h ? wnorm * inv_h * dw(r * inv_h) : 0.0; }
   // F(r) = -W'(r)/r >= 0, the form the pair forces use
-  double F(double r) const { return -fnorm * dw_over_q(r * inv_h); }
+  double F(double r) const { return r < support * h ? -fnorm * dw_over_q(r * inv_h) : 0.0; }
 };
 
 }    // namespace SDPD

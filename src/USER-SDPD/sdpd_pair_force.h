@@ -32,14 +32,14 @@ struct PairForce {
   static double conservative(double F, double pti, double ptj) { return (pti + ptj) * F; }
 
   // form B: -(D+2) eta sF (e.dv) e, factor of del
-  double viscous_B(double sF, double del_dot_dv, double rsq) const
+  double viscous_B(double sF, double del_dot_dv, double inv_rsq) const
   {
-    return -viscB * sF * del_dot_dv / rsq;
+    return -viscB * sF * del_dot_dv * inv_rsq;
   }
   // form B noise: sqrt(2 kB T (D+2) eta sF / dt) theta e, factor of del
-  double random_B(double sF, double theta, double r) const
+  double random_B(double sF, double theta, double inv_r) const
   {
-    return noiseB * std::sqrt(sF) * theta / r;
+    return noiseB * std::sqrt(sF) * theta * inv_r;
   }
 
   // form A: -eta sF dv, factor of dv
