@@ -227,9 +227,18 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
     const double pti = pterm[i], idi = invd2[i];
     const QuinticKernel *const krow = kernel_row(itype);
     const double *const cutsqi = cutsq[itype];
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    const int *jlist = firstneigh[i];
+    int jnum = numneigh[i];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+
+    // form B at T > 0: draw the Gaussians of all pairs of i in one vectorised
+    // batch, separate from the force arithmetic
+    if (FORM == VISCOUS_B && THERMAL) {
+      jnum = pairs_in_cutoff(i, jlist, jnum);
+      jlist = pair_j.data();
+      SDPD::first_bits_batch(useed, uint64_t(step), tag[i], pair_tag.data(), jnum,
+                             pair_bits.data());
+    }
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -256,8 +265,10 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
       if (FORM == VISCOUS_B) {
         fpair += pf.viscous_B(sF, dx * dvx + dy * dvy + dz * dvz, inv_r * inv_r);
         if (THERMAL)
-          fpair += pf.random_B(
-              sF, SDPD::PairStream::first_gaussian(zig, useed, step, tag[i], tag[j]), inv_r);
+          fpair += pf.random_B(sF,
+                               SDPD::PairStream::first_gaussian(zig, pair_bits[jj], useed, step,
+                                                                tag[i], tag[j]),
+                               inv_r);
         fx = fpair * dx;
         fy = fpair * dy;
         fz = fpair * dz;
@@ -295,6 +306,34 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
     f[i][1] += fyi;
     f[i][2] += fzi;
   }
+}
+
+/* ----------------------------------------------------------------------
+   neighbours of i inside the cutoff into pair_j / pair_tag; returns their number
+------------------------------------------------------------------------- */
+
+int PairSDPDQuintic::pairs_in_cutoff(int i, const int *jlist, int jnum)
+{
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const tagint *const tag = atom->tag;
+  if ((int) pair_j.size() < jnum) {
+    pair_j.resize(jnum);
+    pair_tag.resize(jnum);
+    pair_bits.resize(jnum);
+  }
+  const double *const cutsqi = cutsq[type[i]];
+  const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+  int n = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+    if (dx * dx + dy * dy + dz * dz < cutsqi[type[j]]) {
+      pair_j[n] = j;
+      pair_tag[n++] = tag[j];
+    }
+  }
+  return n;
 }
 
 /* ----------------------------------------------------------------------

@@ -15,6 +15,7 @@ PairStyle(sdpd/quintic,PairSDPDQuintic);
 
 #include "pair.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace SDPD {
@@ -78,6 +79,11 @@ class PairSDPDQuintic : public Pair {
   double *invd2;       // 1 / d_i^2
   double **fcheck;     // pair forces gathered for the acceleration check
 
+  // per-i scratch of the thermal form-B loop: neighbours inside the cutoff
+  std::vector<int> pair_j;
+  std::vector<tagint> pair_tag;
+  std::vector<uint64_t> pair_bits;
+
   int comm_mode;       // what pack/unpack of comm carry
   int dt_warned;
 
@@ -86,6 +92,7 @@ class PairSDPDQuintic : public Pair {
   void compute_density();
   void update_eos_terms(int nall);
   template <int FORM, int THERMAL> void compute_forces();
+  int pairs_in_cutoff(int i, const int *jlist, int jnum);
   void check_acceleration();
   double thermal_energy() const;
   const SDPD::QuinticKernel *kernel_row(int itype) const;    // kernels of (itype, *)

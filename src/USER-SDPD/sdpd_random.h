@@ -112,6 +112,38 @@ struct Ziggurat {
 
 double first_gaussian_slow(uint32_t seed, uint64_t step, uint64_t ti, uint64_t tj);
 
+// The first 64 bits of the streams of the pairs (ti, tj[k]), k < n, at one step:
+// a branch-free loop the compiler vectorises (Philox is pure integer arithmetic);
+// on x86-64 an AVX2 clone is picked at run time where the processor has it.
+template <typename Tag>
+inline void first_bits_loop(uint32_t seed, uint64_t step, Tag ti, const Tag *tj, int n,
+                            uint64_t *bits)
+{
+  const uint32_t s0 = uint32_t(step), s1 = uint32_t(step >> 32), a = uint32_t(ti);
+  for (int k = 0; k < n; ++k) {
+    const uint32_t b = uint32_t(tj[k]);
+    const Philox4x32 block(seed, 0x5D9Du, a < b ? a : b, a < b ? b : a, s0, s1);
+    bits[k] = uint64_t(block.v[0]) << 32 | block.v[1];
+  }
+}
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define SDPD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SDPD_CLONES
+#endif
+
+SDPD_CLONES inline void first_bits_batch(uint32_t seed, uint64_t step, int32_t ti,
+                                         const int32_t *tj, int n, uint64_t *bits)
+{
+  first_bits_loop(seed, step, ti, tj, n, bits);
+}
+SDPD_CLONES inline void first_bits_batch(uint32_t seed, uint64_t step, int64_t ti,
+                                         const int64_t *tj, int n, uint64_t *bits)
+{
+  first_bits_loop(seed, step, ti, tj, n, bits);
+}
+
 // The random stream of one unordered pair (tag_i, tag_j) at one time step.
 // The first 128-bit block gives two Gaussians on the fast path; further blocks
 // (same counter, next key) are computed only when a draw needs more words.
@@ -145,8 +177,15 @@ class PairStream {
   {
     const Philox4x32 block(seed, key1_base, uint32_t(ti < tj ? ti : tj), uint32_t(ti < tj ? tj : ti),
                            uint32_t(uint64_t(step)), uint32_t(uint64_t(step) >> 32));
+    return first_gaussian(zig, uint64_t(block.v[0]) << 32 | block.v[1], seed, step, ti, tj);
+  }
+  // the same from the first 64 bits of the stream (see first_bits_batch)
+  template <typename Tag, typename Step>
+  static double first_gaussian(const Ziggurat &zig, uint64_t bits, uint32_t seed, Step step, Tag ti,
+                               Tag tj)
+  {
     double g;
-    if (zig.fast(uint64_t(block.v[0]) << 32 | block.v[1], g)) return g;
+    if (zig.fast(bits, g)) return g;
     return first_gaussian_slow(seed, uint64_t(step), uint64_t(ti), uint64_t(tj));
   }
 
