@@ -62,7 +62,8 @@ endif()
 
 # ---- plugin for other LAMMPS builds (plugin load sdpdplugin.so) -------------
 add_library(sdpdplugin MODULE ${SDPD_PACKAGE_DIR}/sdpdplugin.cpp ${SDPD_SOURCES})
-target_include_directories(sdpdplugin PRIVATE ${SDPD_PACKAGE_DIR} ${LAMMPS_SOURCE_DIR}/src)
+target_include_directories(sdpdplugin PRIVATE ${SDPD_PACKAGE_DIR} ${LAMMPS_SOURCE_DIR}/src
+                           ${LAMMPS_SOURCE_DIR}/src/RIGID)
 target_compile_definitions(sdpdplugin PRIVATE $<TARGET_PROPERTY:lammps,INTERFACE_COMPILE_DEFINITIONS>)
 find_package(MPI REQUIRED COMPONENTS CXX)
 target_link_libraries(sdpdplugin PRIVATE MPI::MPI_CXX)

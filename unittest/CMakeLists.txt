@@ -92,7 +92,7 @@ set_tests_properties(plugin:load PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # ---- validation, quick forms (tools/validate --quick CASE) ----------------------
-foreach(case tgv2d shearwave3d thermal momentum decomposition)
+foreach(case tgv2d shearwave3d thermal momentum decomposition channel)
   add_test(NAME validate-quick:${case}
            COMMAND /usr/bin/python3 ${SDPD_DIR}/tools/validate --quick ${case}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/validate-quick)
@@ -104,3 +104,27 @@ endforeach()
 add_test(NAME legacy:install-sh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_install_sh.sh ${SDPD_PACKAGE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/legacy-make)
+
+# ---- fix rigid/noslip-boundary: bad input and dubious setups -----------------------
+function(sdpd_fix_error_test name fixargs regex)
+  add_test(NAME error:fix-${name}
+           COMMAND lmp -log none -echo none -in ${INPUTS}/in.walls-base -var fixargs "${fixargs}" ${ARGN})
+  set_tests_properties(error:fix-${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+sdpd_fix_error_test(noshape "molecule wall 1 plane 0 1 0 0"
+  "ERROR: Fix rigid/noslip-boundary: give the shape of the suspended bodies")
+sdpd_fix_error_test(wallbody "molecule wall 3 plane 0 1 0 0 wall 1 plane 0 -1 0 -1"
+  "ERROR: Numeric index 3 is out of bounds \\(1-2\\)")
+sdpd_fix_error_test(shape "molecule shape cube radius 1 wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+  "ERROR: Fix rigid/noslip-boundary: shape must be disk or sphere, got cube")
+sdpd_fix_error_test(sphere2d "molecule shape sphere radius 1"
+  "ERROR: Fix rigid/noslip-boundary: shape sphere needs dimension 3")
+sdpd_fix_error_test(normal "molecule wall 1 plane 0 0 0 0 wall 2 plane 0 -1 0 -1"
+  "ERROR: Fix rigid/noslip-boundary: wall 1 has a zero normal")
+sdpd_fix_error_test(pair "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+  "ERROR: Fix rigid/noslip-boundary needs pair style sdpd/quintic" -var pair "zero 0.3" -var coeff "* *")
+sdpd_fix_error_test(inside "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+  "ERROR: Fix rigid/noslip-boundary: fluid atom [0-9]+ lies inside a solid" -var fluidgap 0.1)
+sdpd_fix_error_test(thin-layer "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+  "WARNING: Fix rigid/noslip-boundary: boundary layer of body 1 is 0.3 thick, thinner than the cutoff 0.45"
+  -var rc 0.45)

@@ -10,6 +10,7 @@
 
 #include "pair_sdpd_quintic.h"
 
+#include "sdpd_boundary.h"
 #include "sdpd_eos.h"
 #include "sdpd_kernel.h"
 #include "sdpd_pair_force.h"
@@ -20,8 +21,10 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -61,7 +64,7 @@ const char cite_sdpd_quintic[] =
 
 PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
     Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
-    check_every(100), rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
+    check_every(100), beta_max(1.5), solids(nullptr), solid(nullptr), bdata(nullptr), rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
     nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
     invd2(nullptr), fcheck(nullptr), comm_mode(COMM_DENSITY), dt_warned(0)
 {
@@ -109,13 +112,20 @@ void PairSDPDQuintic::compute(int eflag, int vflag)
   update_eos_terms(atom->nlocal + atom->nghost);
 
   const bool thermal = temperature > 0.0;
-  if (viscous_form == VISCOUS_B) {
-    if (thermal) compute_forces<VISCOUS_B, 1>();
-    else compute_forces<VISCOUS_B, 0>();
-  } else {
-    if (thermal) compute_forces<VISCOUS_A, 1>();
-    else compute_forces<VISCOUS_A, 0>();
+  if (solids) {
+    int dim;
+    solid = (int *) solids->extract("solid", dim);
+    bdata = (double **) solids->extract("boundary", dim);
   }
+  // clang-format off
+  if (viscous_form == VISCOUS_B) {
+    if (solids) { if (thermal) compute_forces<VISCOUS_B, 1, 1>(); else compute_forces<VISCOUS_B, 0, 1>(); }
+    else        { if (thermal) compute_forces<VISCOUS_B, 1, 0>(); else compute_forces<VISCOUS_B, 0, 0>(); }
+  } else {
+    if (solids) { if (thermal) compute_forces<VISCOUS_A, 1, 1>(); else compute_forces<VISCOUS_A, 0, 1>(); }
+    else        { if (thermal) compute_forces<VISCOUS_A, 1, 0>(); else compute_forces<VISCOUS_A, 0, 0>(); }
+  }
+  // clang-format on
 
   if (vflag_fdotr) virial_fdotr_compute();
   if (check_every > 0 && update->ntimestep % check_every == 0) check_acceleration();
@@ -195,10 +205,11 @@ void PairSDPDQuintic::update_eos_terms(int nall)
 
 /* ----------------------------------------------------------------------
    pass 2: conservative, viscous and random pair forces
-   FORM = VISCOUS_A or VISCOUS_B, THERMAL = draw random forces
+   FORM = VISCOUS_A or VISCOUS_B, THERMAL = draw random forces,
+   SOLIDS = boundary particles of fix rigid/noslip-boundary present
 ------------------------------------------------------------------------- */
 
-template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
+template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_forces()
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -256,10 +267,30 @@ template <int FORM, int THERMAL> void PairSDPDQuintic::compute_forces()
       // F = -W'/r = -fnorm w'(q)/q with 1/q = h/r (one division per pair)
       const double Fij = -k.fnorm * QuinticKernel::dw(r * k.inv_h) * k.h * inv_r;
       const double sF = (idi + invd2[j]) * Fij;
-      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
+      double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
+      double pt_i = pti, pt_j = pterm[j];
+
+      if (SOLIDS && (solid[i] >= 0 || solid[j] >= 0)) {
+        // particles of solids interact only with fluid particles
+        if (solid[i] >= 0 && solid[j] >= 0) continue;
+        // fluid-boundary pair: no-slip velocity of the boundary particle and
+        // Neumann pressure p_b = p_f
+        const bool i_fluid = solid[i] < 0;
+        const int fl = i_fluid ? i : j, bd = i_fluid ? j : i;
+        const double sgn = i_fluid ? 1.0 : -1.0;
+        const double del_fb[3] = {sgn * dx, sgn * dy, sgn * dz};
+        double dv[3];
+        SDPD::noslip_relative_velocity(del_fb, bdata[bd], v[fl], beta_max, dv);
+        dvx = sgn * dv[0];
+        dvy = sgn * dv[1];
+        dvz = sgn * dv[2];
+        const double pf = pressure[fl];
+        pt_i = pf * idi;
+        pt_j = pf * invd2[j];
+      }
 
       // central part, multiplies (dx,dy,dz)
-      double fpair = SDPD::PairForce::conservative(Fij, pti, pterm[j]);
+      double fpair = SDPD::PairForce::conservative(Fij, pt_i, pt_j);
       double fx, fy, fz;
 
       if (FORM == VISCOUS_B) {
@@ -473,6 +504,7 @@ void PairSDPDQuintic::settings(int narg, char **arg)
   viscous_form = VISCOUS_B;
   pback = 0.0;
   check_every = 100;
+  beta_max = 1.5;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -486,6 +518,10 @@ void PairSDPDQuintic::settings(int narg, char **arg)
                    arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "pb") == 0) {
       pback = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "beta_max") == 0) {
+      beta_max = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (beta_max < 1.0)
+        error->all(FLERR, "Pair style sdpd/quintic: beta_max must be >= 1, got {}", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "check_every") == 0) {
       check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (check_every < 0)
@@ -551,6 +587,11 @@ void PairSDPDQuintic::init_style()
   if (update->dt <= 0.0) error->all(FLERR, "Pair style sdpd/quintic: timestep must be > 0");
 
   neighbor->add_request(this);
+
+  auto fixes = modify->get_fix_by_style("^rigid/noslip-boundary$");
+  if (fixes.size() > 1)
+    error->all(FLERR, "Pair style sdpd/quintic: only one fix rigid/noslip-boundary is supported");
+  solids = fixes.empty() ? nullptr : fixes[0];
 
   // random numbers are keyed on the tag pair: two periodic images of the same
   // pair within the cutoff would draw the same numbers
@@ -643,6 +684,7 @@ void PairSDPDQuintic::write_restart_settings(FILE *fp)
   fwrite(&viscous_form, sizeof(int), 1, fp);
   fwrite(&pback, sizeof(double), 1, fp);
   fwrite(&check_every, sizeof(int), 1, fp);
+  fwrite(&beta_max, sizeof(double), 1, fp);
   fwrite(&mix_flag, sizeof(int), 1, fp);
 }
 
@@ -655,6 +697,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &viscous_form, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &pback, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &check_every, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &beta_max, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&temperature, 1, MPI_DOUBLE, 0, world);
@@ -663,6 +706,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
   MPI_Bcast(&viscous_form, 1, MPI_INT, 0, world);
   MPI_Bcast(&pback, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&check_every, 1, MPI_INT, 0, world);
+  MPI_Bcast(&beta_max, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
 }
 
@@ -730,6 +774,7 @@ void *PairSDPDQuintic::extract(const char *name, int &dim)
   if (strcmp(name, "temperature") == 0) return (void *) &temperature;
   if (strcmp(name, "pb") == 0) return (void *) &pback;
   if (strcmp(name, "viscous_form") == 0) return (void *) &viscous_form;
+  if (strcmp(name, "beta_max") == 0) return (void *) &beta_max;
   dim = 1;
   if (strcmp(name, "rho0") == 0) return (void *) rho0;
   if (strcmp(name, "soundspeed") == 0) return (void *) soundspeed;

@@ -62,6 +62,12 @@ class PairSDPDQuintic : public Pair {
   int viscous_form;
   double pback;          // background pressure pb
   int check_every;       // steps between acceleration time-step checks (0 = off)
+  double beta_max;       // cap of the no-slip velocity extrapolation (Morris et al.)
+
+  // solids of fix rigid/noslip-boundary (none: plain fluid)
+  class Fix *solids;
+  int *solid;            // per atom: body index, -1 for fluid
+  double **bdata;        // per atom: boundary record (sdpd_boundary.h)
 
   // per type
   double *rho0, *soundspeed;
@@ -91,7 +97,7 @@ class PairSDPDQuintic : public Pair {
   void grow_peratom();
   void compute_density();
   void update_eos_terms(int nall);
-  template <int FORM, int THERMAL> void compute_forces();
+  template <int FORM, int THERMAL, int SOLIDS> void compute_forces();
   int pairs_in_cutoff(int i, const int *jlist, int jnum);
   void check_acceleration();
   double thermal_energy() const;

@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_rigid_noslip_boundary.h"
 #include "pair_sdpd_quintic.h"
 
 using namespace LAMMPS_NS;
@@ -13,6 +14,11 @@ using namespace LAMMPS_NS;
 static Pair *sdpd_quintic_creator(LAMMPS *lmp)
 {
   return new PairSDPDQuintic(lmp);
+}
+
+static Fix *noslip_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixRigidNoslipBoundary(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -27,5 +33,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sdpd/quintic";
   plugin.info = "USER-SDPD smoothed dissipative particle dynamics, quintic kernel";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &sdpd_quintic_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "rigid/noslip-boundary";
+  plugin.info = "USER-SDPD rigid solids with an exact no-slip surface";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &noslip_creator;
   (*register_plugin)(&plugin, lmp);
 }

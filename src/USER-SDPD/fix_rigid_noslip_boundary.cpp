@@ -1,0 +1,423 @@
+/* ----------------------------------------------------------------------
+   USER-SDPD package for LAMMPS
+
+   fix rigid/noslip-boundary: rigid solids made of frozen boundary particles
+   (Bian et al., Phys. Fluids 24, 012002, 2012). fix rigid moves the bodies;
+   this fix gives them the mass and inertia of the full solid and provides,
+   for every boundary particle (owned and ghost), the geometry and rigid-body
+   velocity that pair sdpd/quintic needs for the no-slip boundary velocity.
+------------------------------------------------------------------------- */
+
+#include "fix_rigid_noslip_boundary.h"
+
+#include "sdpd_boundary.h"
+
+#include "atom.h"
+#include "citeme.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "math_const.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using MathConst::MY_PI;
+using namespace SDPD;
+using namespace FixConst;
+
+namespace {
+const char cite_noslip[] =
+    "fix rigid/noslip-boundary command: doi:10.1063/1.3676244\n\n"
+    "@Article{Bian2012b,\n"
+    " author = {X. Bian and S. Litvinov and R. Qian and M. Ellero and N. A. Adams},\n"
+    " title = {Multiscale modeling of particle in suspension with smoothed dissipative"
+    " particle dynamics},\n"
+    " journal = {Phys.\\ Fluids}, year = 2012, volume = 24, pages = {012002}\n}\n\n";
+const char *const STYLE = "rigid/noslip-boundary";
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   our keywords: shape disk|sphere radius R|d_name, density rho, wall M plane nx ny nz D
+   everything else goes to fix rigid; walls get fix rigid's "force M off off off
+   torque M off off off" so they keep their initial (prescribed) velocity
+------------------------------------------------------------------------- */
+
+NoslipBoundaryArgs::NoslipBoundaryArgs(LAMMPS *lmp, int narg, char **arg)
+{
+  Error *error = lmp->error;
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string word = arg[iarg];
+    if (iarg >= 4 && word == "shape") {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix rigid/noslip-boundary shape", error);
+      const std::string kind = arg[iarg + 1];
+      if (kind == "disk") shape = 1;
+      else if (kind == "sphere") shape = 2;
+      else error->all(FLERR, "Fix {}: shape must be disk or sphere, got {}", STYLE, kind);
+      if (strcmp(arg[iarg + 2], "radius") != 0)
+        error->all(FLERR, "Fix {}: expected 'radius' after shape {}, got {}", STYLE, kind,
+                   arg[iarg + 2]);
+      if (utils::strmatch(arg[iarg + 3], "^d_")) radius_property = arg[iarg + 3] + 2;
+      else {
+        radius = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        if (radius <= 0.0)
+          error->all(FLERR, "Fix {}: radius must be > 0, got {}", STYLE, arg[iarg + 3]);
+      }
+      iarg += 4;
+    } else if (iarg >= 4 && word == "density") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rigid/noslip-boundary density", error);
+      density = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (density <= 0.0)
+        error->all(FLERR, "Fix {}: density must be > 0, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else if (iarg >= 4 && word == "wall") {
+      if (iarg + 7 > narg) utils::missing_cmd_args(FLERR, "fix rigid/noslip-boundary wall", error);
+      Wall w;
+      w.body = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (strcmp(arg[iarg + 2], "plane") != 0)
+        error->all(FLERR, "Fix {}: wall {} must be followed by plane, got {}", STYLE, arg[iarg + 1],
+                   arg[iarg + 2]);
+      double len = 0.0;
+      for (int d = 0; d < 3; d++) {
+        w.normal[d] = utils::numeric(FLERR, arg[iarg + 3 + d], false, lmp);
+        len += w.normal[d] * w.normal[d];
+      }
+      if (len == 0.0) error->all(FLERR, "Fix {}: wall {} has a zero normal", STYLE, w.body);
+      for (double &n : w.normal) n /= std::sqrt(len);
+      w.offset = utils::numeric(FLERR, arg[iarg + 6], false, lmp) / std::sqrt(len);
+      walls.push_back(w);
+      const std::string m = std::to_string(w.body);
+      for (const std::string &s : {std::string("force"), m, std::string("off"), std::string("off"),
+                                   std::string("off"), std::string("torque"), m, std::string("off"),
+                                   std::string("off"), std::string("off")})
+        rigid_args.push_back(s);
+      iarg += 7;
+    } else {
+      rigid_args.emplace_back(word);
+      iarg++;
+    }
+  }
+  for (auto &s : rigid_args) rigid_argv.push_back(&s[0]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixRigidNoslipBoundary::FixRigidNoslipBoundary(LAMMPS *lmp, int narg, char **arg) :
+    NoslipBoundaryArgs(lmp, narg, arg),
+    FixRigid(lmp, (int) rigid_argv.size(), rigid_argv.data()), nmax_b(0), solid(nullptr),
+    bdata(nullptr), checked(false)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_noslip);
+  if (shape == SHAPE_NONE && (int) walls.size() < nbody)
+    error->all(FLERR, "Fix {}: give the shape of the suspended bodies (shape disk|sphere radius R)",
+               STYLE);
+  if (shape == SHAPE_DISK && domain->dimension != 2)
+    error->all(FLERR, "Fix {}: shape disk needs dimension 2", STYLE);
+  if (shape == SHAPE_SPHERE && domain->dimension != 3)
+    error->all(FLERR, "Fix {}: shape sphere needs dimension 3", STYLE);
+  for (const auto &w : walls)
+    if (w.body < 1 || w.body > nbody)
+      error->all(FLERR, "Fix {}: wall body {} is not between 1 and the number of bodies {}", STYLE,
+                 w.body, nbody);
+  if (!radius_property.empty()) {
+    int flag, cols;
+    if (atom->find_custom(radius_property.c_str(), flag, cols) < 0 || flag != 1 || cols != 0)
+      error->all(FLERR, "Fix {}: radius property d_{} is not a per-atom floating-point vector",
+                 STYLE, radius_property);
+  }
+  comm_forward = 1 + B_NCOL;
+  body_radius.assign(nbody, -1.0);
+  is_wall.assign(nbody, 0);
+  for (const auto &w : walls) is_wall[w.body - 1] = 1;
+  wall_normal_body.assign(3 * nbody, 0.0);
+  wall_offset_body.assign(3 * nbody, 0.0);
+}
+
+FixRigidNoslipBoundary::~FixRigidNoslipBoundary()
+{
+  memory->destroy(solid);
+  memory->destroy(bdata);
+}
+
+int FixRigidNoslipBoundary::setmask()
+{
+  return FixRigid::setmask() | PRE_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixRigidNoslipBoundary::init()
+{
+  if (!force->pair || !force->pair_match("^sdpd/quintic", 0))
+    error->all(FLERR, "Fix {} needs pair style sdpd/quintic", STYLE);
+
+  FixRigid::init();    // bodies from the boundary particles (each run: reinit)
+  full_solid_mass_and_inertia();
+  set_wall_geometry();
+  if (!checked) check_setup();
+  checked = true;
+}
+
+double FixRigidNoslipBoundary::solid_density(int ibody) const
+{
+  if (density > 0.0) return density;
+  // the pair's rho0 of the type of the body's particles
+  int dim;
+  auto *rho0 = (double *) force->pair->extract("rho0", dim);
+  int type_local = 0, type_body = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (body[i] == ibody) type_local = MAX(type_local, atom->type[i]);
+  MPI_Allreduce(&type_local, &type_body, 1, MPI_INT, MPI_MAX, world);
+  if (!rho0 || type_body < 1) error->all(FLERR, "Fix {}: cannot find rho0 of body {}", STYLE, ibody + 1);
+  return rho0[type_body];
+}
+
+/* ----------------------------------------------------------------------
+   replace the thin layer's mass and inertia with those of the full solid,
+   keeping the body's velocity and angular velocity
+------------------------------------------------------------------------- */
+
+void FixRigidNoslipBoundary::full_solid_mass_and_inertia()
+{
+  // per-body radius: uniform, or the maximum of the per-atom property over the body
+  if (!radius_property.empty()) {
+    int flag, cols;
+    const double *rad = atom->dvector[atom->find_custom(radius_property.c_str(), flag, cols)];
+    std::vector<double> local(nbody, 0.0);
+    for (int i = 0; i < atom->nlocal; i++)
+      if (body[i] >= 0) local[body[i]] = MAX(local[body[i]], rad[i]);
+    MPI_Allreduce(local.data(), body_radius.data(), nbody, MPI_DOUBLE, MPI_MAX, world);
+  } else {
+    for (int ib = 0; ib < nbody; ib++) body_radius[ib] = radius;
+  }
+
+  for (int ib = 0; ib < nbody; ib++) {
+    if (is_wall[ib]) {
+      body_radius[ib] = -1.0;
+      continue;
+    }
+    const double a = body_radius[ib];
+    if (a <= 0.0) error->all(FLERR, "Fix {}: body {} has no radius > 0", STYLE, ib + 1);
+    const double rho = solid_density(ib);
+    double mass, idiag[3];
+    if (domain->dimension == 2) {
+      // disk: M a^2/2 about the principal axis along z, M a^2/4 in the plane
+      mass = rho * MY_PI * a * a;
+      const double *axes[3] = {ex_space[ib], ey_space[ib], ez_space[ib]};
+      int kz = 0;
+      for (int k = 1; k < 3; k++)
+        if (std::fabs(axes[k][2]) > std::fabs(axes[kz][2])) kz = k;
+      for (int k = 0; k < 3; k++) idiag[k] = (k == kz ? 0.5 : 0.25) * mass * a * a;
+    } else {
+      mass = rho * 4.0 / 3.0 * MY_PI * a * a * a;
+      idiag[0] = idiag[1] = idiag[2] = 0.4 * mass * a * a;
+    }
+    // angular velocity of the layer (fix rigid computed it from the atoms)
+    double w[3];
+    MathExtra::angmom_to_omega(angmom[ib], ex_space[ib], ey_space[ib], ez_space[ib], inertia[ib], w);
+    masstotal[ib] = mass;
+    for (int d = 0; d < 3; d++) inertia[ib][d] = idiag[d];
+    MathExtra::omega_to_angmom(w, ex_space[ib], ey_space[ib], ez_space[ib], inertia[ib], angmom[ib]);
+    omega[ib][0] = w[0];
+    omega[ib][1] = w[1];
+    omega[ib][2] = w[2];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   wall planes in the body frame (normal and a surface point relative to xcm)
+------------------------------------------------------------------------- */
+
+void FixRigidNoslipBoundary::set_wall_geometry()
+{
+  for (const auto &w : walls) {
+    const int ib = w.body - 1;
+    const double *n = w.normal;
+    const double dist = w.offset - MathExtra::dot3(n, xcm[ib]);
+    const double off[3] = {dist * n[0], dist * n[1], dist * n[2]};
+    MathExtra::transpose_matvec(ex_space[ib], ey_space[ib], ez_space[ib], n, &wall_normal_body[3 * ib]);
+    MathExtra::transpose_matvec(ex_space[ib], ey_space[ib], ez_space[ib], off, &wall_offset_body[3 * ib]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   per-atom boundary data of owned atoms, then to the ghosts
+------------------------------------------------------------------------- */
+
+void FixRigidNoslipBoundary::setup_pre_force(int vflag)
+{
+  pre_force(vflag);
+}
+
+void FixRigidNoslipBoundary::pre_force(int)
+{
+  if (atom->nmax > nmax_b) {
+    nmax_b = atom->nmax;
+    memory->destroy(solid);
+    memory->destroy(bdata);
+    memory->create(solid, nmax_b, "rigid/noslip-boundary:solid");
+    memory->create(bdata, nmax_b, B_NCOL, "rigid/noslip-boundary:bdata");
+  }
+  fill_boundary_data();
+  comm->forward_comm(this);
+}
+
+void FixRigidNoslipBoundary::fill_boundary_data()
+{
+  const double *const *const x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int ib = body[i];
+    solid[i] = ib;
+    if (ib < 0) continue;
+    double *b = bdata[i];
+    double unwrap[3];
+    domain->unmap(x[i], xcmimage[i], unwrap);
+    for (int d = 0; d < 3; d++) {
+      b[B_CENTER + d] = xcm[ib][d] - unwrap[d];
+      b[B_VEL + d] = vcm[ib][d];
+      b[B_OMEGA + d] = omega[ib][d];
+    }
+    b[B_RADIUS] = body_radius[ib];
+    if (is_wall[ib]) {
+      double n[3], off[3];
+      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_normal_body[3 * ib], n);
+      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_offset_body[3 * ib], off);
+      // depth of the particle below the plane through xcm + off
+      double depth = 0.0;
+      for (int d = 0; d < 3; d++) {
+        b[B_NORMAL + d] = n[d];
+        depth += (b[B_CENTER + d] + off[d]) * n[d];
+      }
+      b[B_DEPTH] = depth;
+    } else {
+      b[B_NORMAL] = b[B_NORMAL + 1] = b[B_NORMAL + 2] = b[B_DEPTH] = 0.0;
+    }
+  }
+}
+
+int FixRigidNoslipBoundary::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = list[k];
+    buf[m++] = solid[i];
+    if (solid[i] < 0) {
+      for (int c = 0; c < B_NCOL; c++) buf[m++] = 0.0;
+    } else {
+      for (int c = 0; c < B_NCOL; c++) buf[m++] = bdata[i][c];
+    }
+  }
+  return m;
+}
+
+void FixRigidNoslipBoundary::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    solid[i] = (int) std::lround(buf[m++]);
+    for (int c = 0; c < B_NCOL; c++) bdata[i][c] = buf[m++];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   setup checks: overlapping solids, fluid inside a solid, thin boundary layer
+------------------------------------------------------------------------- */
+
+void FixRigidNoslipBoundary::check_setup()
+{
+  const double *const *const x = atom->x;
+  const int nlocal = atom->nlocal;
+  int dim;
+  auto **cut = (double **) force->pair->extract("cut", dim);
+  double cutmax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) cutmax = MAX(cutmax, cut ? cut[i][j] : 0.0);
+
+  auto surface_distance = [&](int ib, const double *p) {
+    double d[3] = {p[0] - xcm[ib][0], p[1] - xcm[ib][1], p[2] - xcm[ib][2]};
+    if (is_wall[ib]) {
+      double n[3], off[3];
+      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_normal_body[3 * ib], n);
+      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_offset_body[3 * ib], off);
+      return (d[0] - off[0]) * n[0] + (d[1] - off[1]) * n[1] + (d[2] - off[2]) * n[2];
+    }
+    domain->minimum_image(d);
+    return std::sqrt(MathExtra::lensq3(d)) - body_radius[ib];
+  };
+
+  // overlapping solids
+  for (int a = 0; a < nbody; a++) {
+    if (is_wall[a]) continue;
+    for (int b = 0; b < nbody; b++) {
+      if (b == a || (!is_wall[b] && b < a)) continue;
+      const double gap = surface_distance(b, xcm[a]) - body_radius[a];
+      if (gap < 0.0)
+        error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g})", STYLE,
+                   body2mol ? body2mol[a] : a + 1, body2mol ? body2mol[b] : b + 1, gap);
+    }
+  }
+
+  // boundary layer thickness and fluid particles inside solids
+  std::vector<double> depth_max(nbody, 0.0), depth_min(nbody, 1e300), all_max(nbody), all_min(nbody);
+  tagint inside_local = 0;
+  for (int i = 0; i < nlocal; i++) {
+    double unwrap[3];
+    if (body[i] >= 0) {
+      domain->unmap(x[i], xcmimage[i], unwrap);
+      const double depth = -surface_distance(body[i], unwrap);
+      depth_max[body[i]] = MAX(depth_max[body[i]], depth);
+      depth_min[body[i]] = MIN(depth_min[body[i]], depth);
+    } else {
+      for (int ib = 0; ib < nbody; ib++)
+        if (surface_distance(ib, x[i]) < 0.0) inside_local = MAX(inside_local, atom->tag[i]);
+    }
+  }
+  tagint inside = 0;
+  MPI_Allreduce(&inside_local, &inside, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (inside)
+    error->all(FLERR, "Fix {}: fluid atom {} lies inside a solid (remove fluid atoms inside the "
+               "solids)", STYLE, inside);
+  MPI_Allreduce(depth_max.data(), all_max.data(), nbody, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(depth_min.data(), all_min.data(), nbody, MPI_DOUBLE, MPI_MIN, world);
+  for (int ib = 0; ib < nbody; ib++) {
+    if (all_min[ib] < 0.0)
+      error->all(FLERR, "Fix {}: a boundary particle of body {} lies outside its surface (by {:.6g})",
+                 STYLE, ib + 1, -all_min[ib]);
+    // the layer reaches half a spacing below its deepest particle
+    const double thickness = all_max[ib] + all_min[ib];
+    if (thickness < cutmax * (1.0 - 1e-6) && comm->me == 0)
+      error->warning(FLERR, "Fix {}: boundary layer of body {} is {:.6g} thick, thinner than the "
+                     "cutoff {:.6g}", STYLE, ib + 1, thickness, cutmax);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *FixRigidNoslipBoundary::extract(const char *name, int &dim)
+{
+  if (strcmp(name, "solid") == 0) {
+    dim = 1;
+    return (void *) solid;
+  }
+  if (strcmp(name, "boundary") == 0) {
+    dim = 2;
+    return (void *) bdata;
+  }
+  if (strcmp(name, "radius") == 0) {
+    dim = 1;
+    return (void *) body_radius.data();
+  }
+  return FixRigid::extract(name, dim);
+}
+
+double FixRigidNoslipBoundary::memory_usage()
+{
+  return FixRigid::memory_usage() + (double) nmax_b * (sizeof(int) + B_NCOL * sizeof(double));
+}

@@ -1,0 +1,64 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SDPD package for LAMMPS: the no-slip boundary velocity (method.md 2).
+   The per-boundary-particle record that fix rigid/noslip-boundary fills and
+   pair sdpd/quintic reads, and the artificial velocity built from it.
+   Header-only, no LAMMPS types.
+------------------------------------------------------------------------- */
+
+#ifndef SDPD_BOUNDARY_H
+#define SDPD_BOUNDARY_H
+
+#include <cmath>
+
+namespace SDPD {
+
+// columns of a boundary particle's record
+enum BoundaryColumn {
+  B_CENTER = 0,    // 3: body centre R minus the particle position r_b
+  B_RADIUS = 3,    // disk/sphere radius a; < 0 for a plane
+  B_NORMAL = 4,    // 3: plane: unit normal out of the solid
+  B_DEPTH = 7,     // plane: distance d_b of r_b below the surface
+  B_VEL = 8,       // 3: body velocity V
+  B_OMEGA = 11,    // 3: body angular velocity Omega
+  B_NCOL = 14
+};
+
+// v_f - v_b for a fluid particle f and a boundary particle b, with v_b the
+// artificial velocity that makes the relative velocity vanish on the tangent
+// plane at the surface point s closest to f:
+//   v_f - v_b = beta (v_f - v_s),  beta = min(beta_max, 1 + d_b/d_f),
+//   v_s = V + Omega x (s - R)
+// del_fb = r_f - r_b. Returns d_f (<= 0: f is inside the solid, beta = beta_max).
+inline double noslip_relative_velocity(const double del_fb[3], const double *b, const double vf[3],
+                                       double beta_max, double out[3])
+{
+  const double rel[3] = {del_fb[0] - b[B_CENTER], del_fb[1] - b[B_CENTER + 1],
+                         del_fb[2] - b[B_CENTER + 2]};    // r_f - R
+  double n[3], df, db, sR[3];                             // sR = s - R
+  if (b[B_RADIUS] > 0.0) {
+    const double dist = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
+    const double inv = dist > 0.0 ? 1.0 / dist : 0.0;
+    for (int d = 0; d < 3; d++) {
+      n[d] = rel[d] * inv;
+      sR[d] = b[B_RADIUS] * n[d];
+    }
+    df = dist - b[B_RADIUS];
+    db = b[B_RADIUS] + b[B_CENTER] * n[0] + b[B_CENTER + 1] * n[1] + b[B_CENTER + 2] * n[2];
+  } else {
+    for (int d = 0; d < 3; d++) n[d] = b[B_NORMAL + d];
+    db = b[B_DEPTH];
+    df = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - db;
+    for (int d = 0; d < 3; d++) sR[d] = rel[d] - df * n[d];
+  }
+  const double *V = b + B_VEL, *W = b + B_OMEGA;
+  const double vs[3] = {V[0] + W[1] * sR[2] - W[2] * sR[1], V[1] + W[2] * sR[0] - W[0] * sR[2],
+                        V[2] + W[0] * sR[1] - W[1] * sR[0]};
+  double beta = beta_max;
+  if (df > 0.0 && 1.0 + db / df < beta_max) beta = 1.0 + db / df;
+  for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - vs[d]);
+  return df;
+}
+
+}    // namespace SDPD
+
+#endif
