@@ -128,3 +128,8 @@ sdpd_fix_error_test(inside "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1
 sdpd_fix_error_test(thin-layer "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
   "WARNING: Fix rigid/noslip-boundary: boundary layer of body 1 is 0.3 thick, thinner than the cutoff 0.45"
   -var rc 0.45)
+
+# ---- fix rigid/noslip-boundary: momentum of fluid + disk (full-solid mass) conserved
+add_test(NAME fix:disk-momentum COMMAND lmp -log none -echo none -in ${INPUTS}/in.disk-momentum)
+set_tests_properties(fix:disk-momentum PROPERTIES PASS_REGULAR_EXPRESSION "disk momentum: PASS"
+                     FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
