@@ -200,7 +200,10 @@ void FixRigidNoslipBoundary::full_solid_mass_and_inertia()
 
   for (int ib = 0; ib < nbody; ib++) {
     if (is_wall[ib]) {
+      // fix rigid sets omega only in its setup(), after our first pre_force
       body_radius[ib] = -1.0;
+      MathExtra::angmom_to_omega(angmom[ib], ex_space[ib], ey_space[ib], ez_space[ib],
+                                 inertia[ib], omega[ib]);
       continue;
     }
     const double a = body_radius[ib];
