@@ -133,3 +133,9 @@ sdpd_fix_error_test(thin-layer "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 
 add_test(NAME fix:disk-momentum COMMAND lmp -log none -echo none -in ${INPUTS}/in.disk-momentum)
 set_tests_properties(fix:disk-momentum PROPERTIES PASS_REGULAR_EXPRESSION "disk momentum: PASS"
                      FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
+
+# ---- tools/build_suspension: runs with its snippet, refuses impossible requests
+add_test(NAME tools:build-suspension
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_builder.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/builder)
+set_tests_properties(tools:build-suspension PROPERTIES PASS_REGULAR_EXPRESSION "build_suspension: OK")
