@@ -44,10 +44,19 @@ const char *const STYLE = "rigid/noslip-boundary";
 }    // namespace
 
 /* ----------------------------------------------------------------------
-   our keywords: shape disk|sphere radius R|d_name, density rho, wall M plane nx ny nz D
-   everything else goes to fix rigid; walls get fix rigid's "force M off off off
-   torque M off off off" so they keep their initial (prescribed) velocity
+   our keywords: shape disk|sphere radius R|d_name, density rho,
+   wall M plane nx ny nz D, fixed M
+   everything else goes to fix rigid; walls and fixed bodies get fix rigid's
+   "force M off off off torque M off off off", so they keep their initial
+   (prescribed) velocity and angular velocity
 ------------------------------------------------------------------------- */
+
+static void prescribe_motion(std::vector<std::string> &rigid_args, int body)
+{
+  const std::string m = std::to_string(body);
+  for (const char *s : {"force", "", "off", "off", "off", "torque", "", "off", "off", "off"})
+    rigid_args.emplace_back(*s ? s : m.c_str());
+}
 
 NoslipBoundaryArgs::NoslipBoundaryArgs(LAMMPS *lmp, int narg, char **arg)
 {
@@ -93,12 +102,14 @@ NoslipBoundaryArgs::NoslipBoundaryArgs(LAMMPS *lmp, int narg, char **arg)
       for (double &n : w.normal) n /= std::sqrt(len);
       w.offset = utils::numeric(FLERR, arg[iarg + 6], false, lmp) / std::sqrt(len);
       walls.push_back(w);
-      const std::string m = std::to_string(w.body);
-      for (const std::string &s : {std::string("force"), m, std::string("off"), std::string("off"),
-                                   std::string("off"), std::string("torque"), m, std::string("off"),
-                                   std::string("off"), std::string("off")})
-        rigid_args.push_back(s);
+      prescribe_motion(rigid_args, w.body);
       iarg += 7;
+    } else if (iarg >= 4 && word == "fixed") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix rigid/noslip-boundary fixed", error);
+      const int body = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      fixed_bodies.push_back(body);
+      prescribe_motion(rigid_args, body);
+      iarg += 2;
     } else {
       rigid_args.emplace_back(word);
       iarg++;
@@ -126,6 +137,10 @@ FixRigidNoslipBoundary::FixRigidNoslipBoundary(LAMMPS *lmp, int narg, char **arg
     if (w.body < 1 || w.body > nbody)
       error->all(FLERR, "Fix {}: wall body {} is not between 1 and the number of bodies {}", STYLE,
                  w.body, nbody);
+  for (int b : fixed_bodies)
+    if (b < 1 || b > nbody)
+      error->all(FLERR, "Fix {}: fixed body {} is not between 1 and the number of bodies {}", STYLE,
+                 b, nbody);
   if (!radius_property.empty()) {
     int flag, cols;
     if (atom->find_custom(radius_property.c_str(), flag, cols) < 0 || flag != 1 || cols != 0)

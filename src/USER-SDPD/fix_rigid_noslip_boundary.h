@@ -37,6 +37,7 @@ struct NoslipBoundaryArgs {
   std::string radius_property;            // per-atom radius d_name
   double density = -1.0;                  // solid density; < 0: rho0 of the pair
   std::vector<Wall> walls;
+  std::vector<int> fixed_bodies;          // bodies with prescribed V and Omega
 
   NoslipBoundaryArgs(class LAMMPS *, int narg, char **arg);
 };
