@@ -265,6 +265,13 @@ void FixRigidNoslipBoundary::set_wall_geometry()
   }
 }
 
+// wall plane of body ib in the lab frame: unit normal n and a surface point xcm + off
+void FixRigidNoslipBoundary::wall_plane(int ib, double n[3], double off[3]) const
+{
+  MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_normal_body[3 * ib], n);
+  MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_offset_body[3 * ib], off);
+}
+
 /* ----------------------------------------------------------------------
    per-atom boundary data of owned atoms, then to the ghosts
 ------------------------------------------------------------------------- */
@@ -290,6 +297,11 @@ void FixRigidNoslipBoundary::pre_force(int)
 void FixRigidNoslipBoundary::fill_boundary_data()
 {
   const double *const *const x = atom->x;
+  // wall planes in the lab frame, once per body
+  std::vector<double> plane(6 * nbody, 0.0);
+  for (int ib = 0; ib < nbody; ib++)
+    if (is_wall[ib]) wall_plane(ib, &plane[6 * ib], &plane[6 * ib + 3]);
+
   for (int i = 0; i < atom->nlocal; i++) {
     const int ib = body[i];
     solid[i] = ib;
@@ -304,9 +316,7 @@ void FixRigidNoslipBoundary::fill_boundary_data()
     }
     b[B_RADIUS] = body_radius[ib];
     if (is_wall[ib]) {
-      double n[3], off[3];
-      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_normal_body[3 * ib], n);
-      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_offset_body[3 * ib], off);
+      const double *n = &plane[6 * ib], *off = &plane[6 * ib + 3];
       // depth of the particle below the plane through xcm + off
       double depth = 0.0;
       for (int d = 0; d < 3; d++) {
@@ -362,8 +372,7 @@ void FixRigidNoslipBoundary::check_setup()
     double d[3] = {p[0] - xcm[ib][0], p[1] - xcm[ib][1], p[2] - xcm[ib][2]};
     if (is_wall[ib]) {
       double n[3], off[3];
-      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_normal_body[3 * ib], n);
-      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_offset_body[3 * ib], off);
+      wall_plane(ib, n, off);
       return (d[0] - off[0]) * n[0] + (d[1] - off[1]) * n[1] + (d[2] - off[2]) * n[2];
     }
     domain->minimum_image(d);

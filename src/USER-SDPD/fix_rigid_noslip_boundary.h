@@ -69,6 +69,7 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
 
   void full_solid_mass_and_inertia();
   void set_wall_geometry();
+  void wall_plane(int ib, double n[3], double off[3]) const;
   void fill_boundary_data();
   void check_setup();
   double solid_density(int ibody) const;
