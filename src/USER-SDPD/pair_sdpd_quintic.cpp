@@ -249,6 +249,9 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
       jlist = pair_j.data();
       SDPD::first_bits_batch(useed, uint64_t(step), tag[i], pair_tag.data(), jnum,
                              pair_bits.data());
+      for (int k = 0; k < jnum; k++)
+        pair_theta[k] =
+            SDPD::PairStream::first_gaussian(zig, pair_bits[k], useed, step, tag[i], pair_tag[k]);
     }
 
     for (int jj = 0; jj < jnum; jj++) {
@@ -295,11 +298,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
 
       if (FORM == VISCOUS_B) {
         fpair += pf.viscous_B(sF, dx * dvx + dy * dvy + dz * dvz, inv_r * inv_r);
-        if (THERMAL)
-          fpair += pf.random_B(sF,
-                               SDPD::PairStream::first_gaussian(zig, pair_bits[jj], useed, step,
-                                                                tag[i], tag[j]),
-                               inv_r);
+        if (THERMAL) fpair += pf.random_B(sF, pair_theta[jj], inv_r);
         fx = fpair * dx;
         fy = fpair * dy;
         fz = fpair * dz;
@@ -352,6 +351,7 @@ int PairSDPDQuintic::pairs_in_cutoff(int i, const int *jlist, int jnum)
     pair_j.resize(jnum);
     pair_tag.resize(jnum);
     pair_bits.resize(jnum);
+    pair_theta.resize(jnum);
   }
   const double *const cutsqi = cutsq[type[i]];
   const double xi = x[i][0], yi = x[i][1], zi = x[i][2];

@@ -89,6 +89,7 @@ class PairSDPDQuintic : public Pair {
   std::vector<int> pair_j;
   std::vector<tagint> pair_tag;
   std::vector<uint64_t> pair_bits;
+  std::vector<double> pair_theta;
 
   int comm_mode;       // what pack/unpack of comm carry
   int dt_warned;
