@@ -139,3 +139,9 @@ add_test(NAME tools:build-suspension
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_builder.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
                  ${CMAKE_CURRENT_BINARY_DIR}/builder)
 set_tests_properties(tools:build-suspension PROPERTIES PASS_REGULAR_EXPRESSION "build_suspension: OK")
+
+# ---- restart: 200 + 200 steps = 200 + write/read_restart + 200 (bodies + fluid, T = 0)
+add_test(NAME fix:restart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:lmp> ${INPUTS}
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart)
+set_tests_properties(fix:restart PROPERTIES PASS_REGULAR_EXPRESSION "restart: max difference .* \\(PASS\\)")
