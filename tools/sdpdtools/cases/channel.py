@@ -54,7 +54,7 @@ def full(work, v):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 4, figsize=(16, 4.5))
     k = 0
-    for dim, n in ((2, 40), (3, 16)):
+    for dim, n in ((2, 40), (3, 32)):
         for flow in ("couette", "poiseuille"):
             y, vx, _ = one(work, v, NAME, flow, dim, n, 1.0)
             yb, vxb, _ = one(work, v, NAME, flow, dim, n, None, form="B")

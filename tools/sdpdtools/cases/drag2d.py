@@ -1,16 +1,15 @@
 """B1: drag on a fixed disk in a square periodic array against Sangani & Acrivos
 (1982): 3 % for C <= 0.5, 5 % above.
 
-STATUS: not yet passing, so not listed in tools/validate. Measured (c = 10,
-beta_max 10, form B): C = 0.3 gives F/(eta V) = 71 at 10, 20 and 30 particles
-across the gap (reference 102.9, -31 %); C = 0.05 at dx = 0.2 gives 14.2 (15.56).
-Insensitive to beta_max (66-71), to c above 10, to pb and to replacing the
-Neumann pressure by the boundary particles' own pressure; a rotating disk's
-torque is right within 2.4 % with form B (so the curved no-slip velocity works).
-Run: /usr/bin/python3 -c "from sdpdtools.cases import drag2d; print(drag2d.drag('w', 0.3, 10.0, 15))"
-from tools/. The no-slip extrapolation (beta_max 10) is
-checked; frozen boundary particles (beta_max 1: the boundary particles keep the
-body's velocity) and the default cap 1.5 are printed for comparison."""
+The flow is driven by a body force g on the fluid only. Sangani & Acrivos drive it
+by a mean pressure gradient G, which also pushes on the solid (G pi a^2): the
+same flow, with drag G L^2 per cell. So the drag compared here is
+F = F_disk + g rho0 pi a^2 (= g rho0 L^2 at steady state), V the mean velocity
+over the whole cell. (Comparing F_disk alone gives K (1 - C), e.g. 71 instead of
+102 at C = 0.3.) The no-slip extrapolation (beta_max 10) is checked; frozen
+boundary particles (beta_max 1: the boundary particles keep the body velocity)
+and the default cap 1.5 are printed for comparison.
+"""
 import math
 import os
 import subprocess
@@ -29,7 +28,7 @@ def setup(work, C, gap_particles):
     """Box, spacing and data file: at least gap_particles across the narrowest gap."""
     L0 = math.sqrt(math.pi / C)
     gap = L0 - 2.0
-    n = max(int(math.ceil(gap_particles * L0 / gap)), int(math.ceil(L0 / 0.2)))
+    n = max(int(math.ceil(gap_particles * L0 / gap)), int(math.ceil(L0 / 0.1)))
     dx = L0 / n
     rc = 4.5 * dx
     os.makedirs(work, exist_ok=True)
@@ -54,7 +53,8 @@ def drag(work, C, beta_max, gap_particles, tend=None):
     g = 0.01 * REFERENCE[C] / (L * L - math.pi)
     run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=g, beta_max=beta_max, tend=tend))
     last = read_fix_ave_time(os.path.join(wd, "drag.dat"))[-1]
-    V, F = last[1], last[2]
+    V, F_disk = last[1], last[2]
+    F = F_disk + g * 1.0 * math.pi    # plus the pressure-gradient force on the solid
     return F / (1.0 * V), L / dx
 
 
@@ -66,7 +66,7 @@ def check(work, v, case, concentrations, gap_particles):
 
 
 def quick(work, v):
-    check(work, v, NAME + "-quick", [0.3], 10)
+    check(work, v, NAME + "-quick", [0.3], 8)
 
 
 def full(work, v):
