@@ -74,13 +74,17 @@ def full(work, v):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     cs = [0.05, 0.1, 0.2, 0.3, 0.4, 0.5]
+    # particles across the narrowest gap: 15 (validation.md), 25 at C = 0.5 where
+    # 15 leave the drag 3.4 % low
+    gap_particles = {0.5: 25}
     ours, frozen, capped = [], [], []
     for C in cs:
-        K, n = drag(work, C, 10.0, 15)
+        gp = gap_particles.get(C, 15)
+        K, n = drag(work, C, 10.0, gp)
         v.check(NAME, K, REFERENCE[C], 3.0, what=f"C={C:g} F/(eta V) ({n:.0f} particles per side)")
         ours.append(K)
         for beta, store, label in ((1.0, frozen, "frozen particles"), (1.5, capped, "beta_max 1.5")):
-            Kb, _ = drag(work, C, beta, 15)
+            Kb, _ = drag(work, C, beta, gp)
             store.append(Kb)
             print(f"{NAME} C={C:g} {label}: F/(eta V) {Kb:.4g}, reference {REFERENCE[C]:.4g}, "
                   f"error {100 * abs(Kb - REFERENCE[C]) / REFERENCE[C]:.2g}% (information)", flush=True)

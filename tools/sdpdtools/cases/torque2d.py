@@ -8,7 +8,9 @@ published resolution dx = 0.2 (r_c = 0.9, five rings fill the disk): slope
 -91.4 against -106.3 (-14 %); the same -14 % with the walls at rest and no shear;
 the torque at Omega = 0 is within 2.2 %. A rotating disk in a periodic box
 (12 x 12, eta = 1, dx = 0.1) gives T/Omega within 2.4 % with form B and 52 % low
-with form A, so the error at dx = 0.2 is a resolution effect to understand.
+with form A. In a 10 x 10 box the slope error is -11.5 % at dx = 0.2 and -4.2 %
+at dx = 0.1 (T(0) within 1 %): it converges with resolution, but the 3 % of
+validation.md at dx = 0.2 is not reached.
 Run from tools/: /usr/bin/python3 -c "from sdpdtools.cases import torque2d; print(torque2d.slope('w', 'B', 20.0, 0.2, 4.0))"
 """
 import math
