@@ -92,7 +92,7 @@ set_tests_properties(plugin:load PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # ---- validation, quick forms (tools/validate --quick CASE) ----------------------
-foreach(case tgv2d shearwave3d thermal momentum decomposition channel drag2d)
+foreach(case tgv2d shearwave3d thermal momentum decomposition channel drag2d bodies_mpi)
   add_test(NAME validate-quick:${case}
            COMMAND /usr/bin/python3 ${SDPD_DIR}/tools/validate --quick ${case}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/validate-quick)
