@@ -1,0 +1,54 @@
+"""Benchmark of the no-slip boundary treatment: the same number of particles as a
+dense 2D suspension and as a pure fluid (T = 0, form B)."""
+import os
+import re
+import subprocess
+
+from .lammps import TOP, run
+
+BUILDER = os.path.join(TOP, "tools", "build_suspension")
+COMMON = """units lj
+dimension 2
+atom_style bond
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+neighbor 0.045 bin
+neigh_modify delay 0 every 1 check yes
+read_data {data}
+group fluid type 1
+group boundary type 2
+pair_style sdpd/quintic 0.0 1.0 4711 beta_max 10
+pair_coeff * * 1.0 10.0 0.45
+{solids}
+fix nve fluid nve
+fix 2d all enforce2d
+timestep 0.0005
+thermo 0
+run 10
+run 200
+"""
+
+
+def measure(work, kind):
+    wd = os.path.join(work, "boundary", kind)
+    os.makedirs(wd, exist_ok=True)
+    data = os.path.join(wd, "data.bench")
+    args = ["/usr/bin/python3", BUILDER, "--dim", "2", "--box", "16", "16", "--dx", "0.1", "--rc",
+            "0.45", "--radius", "1", "-o", data]
+    if kind == "suspension":
+        args += ["--fraction", "0.5", "--lattice"]
+    else:
+        args += ["--count", "0"]
+    subprocess.run(args, check=True, capture_output=True)
+    solids = ("fix solids boundary rigid/noslip-boundary molecule shape disk radius 1.0"
+              if kind == "suspension" else "")
+    script = os.path.join(wd, "in.bench")
+    with open(script, "w") as f:
+        f.write(COMMON.format(data=data, solids=solids))
+    log = run(script, wd)
+    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", log)[-1]
+    modify = re.findall(r"^Modify\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", log, re.M)[-1]
+    seconds, steps, atoms = float(loop[0]), int(loop[1]), int(loop[2])
+    return dict(seconds=seconds, steps=steps, atoms=atoms, modify=float(modify),
+                ns_atom_step=seconds / (steps * atoms) * 1e9)
