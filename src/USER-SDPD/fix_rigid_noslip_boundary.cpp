@@ -330,17 +330,16 @@ void FixRigidNoslipBoundary::fill_boundary_data()
   }
 }
 
+// variable size per atom: the body index, then the record only for boundary
+// particles (most ghosts are fluid); comm_forward is the maximum
 int FixRigidNoslipBoundary::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int i = list[k];
     buf[m++] = solid[i];
-    if (solid[i] < 0) {
-      for (int c = 0; c < B_NCOL; c++) buf[m++] = 0.0;
-    } else {
+    if (solid[i] >= 0)
       for (int c = 0; c < B_NCOL; c++) buf[m++] = bdata[i][c];
-    }
   }
   return m;
 }
@@ -350,7 +349,8 @@ void FixRigidNoslipBoundary::unpack_forward_comm(int n, int first, double *buf)
   int m = 0;
   for (int i = first; i < first + n; i++) {
     solid[i] = (int) std::lround(buf[m++]);
-    for (int c = 0; c < B_NCOL; c++) bdata[i][c] = buf[m++];
+    if (solid[i] >= 0)
+      for (int c = 0; c < B_NCOL; c++) bdata[i][c] = buf[m++];
   }
 }
 

@@ -264,6 +264,10 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
         error->one(FLERR, "Pair style sdpd/quintic: atoms {} and {} are at the same position",
                    tag[i], tag[j]);
 
+      // particles of solids interact only with fluid particles: skip solid-solid
+      // pairs before any arithmetic (most pairs in dense suspensions)
+      if (SOLIDS && solid[i] >= 0 && solid[j] >= 0) continue;
+
       const QuinticKernel &k = krow[jtype];
       const double r = std::sqrt(rsq);
       const double inv_r = 1.0 / r;
@@ -274,8 +278,6 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
       double pt_i = pti, pt_j = pterm[j];
 
       if (SOLIDS && (solid[i] >= 0 || solid[j] >= 0)) {
-        // particles of solids interact only with fluid particles
-        if (solid[i] >= 0 && solid[j] >= 0) continue;
         // fluid-boundary pair: no-slip velocity of the boundary particle and
         // Neumann pressure p_b = p_f
         const bool i_fluid = solid[i] < 0;

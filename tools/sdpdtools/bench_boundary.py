@@ -18,6 +18,9 @@ neigh_modify delay 0 every 1 check yes
 read_data {data}
 group fluid type 1
 group boundary type 2
+# the same small disorder in both systems: a perfect lattice makes the cutoff
+# test perfectly predictable and would flatter the pure fluid
+displace_atoms fluid random 0.02 0.02 0 4321 units box
 pair_style sdpd/quintic 0.0 1.0 4711 beta_max 10
 pair_coeff * * 1.0 10.0 0.45
 {solids}

@@ -53,6 +53,8 @@ create_box 1 box
 create_atoms 1 box
 mass 1 {m}
 velocity all create {Tv} 1234 mom yes loop geom
+# a small disorder: on a perfect lattice the cutoff tests are perfectly predictable
+displace_atoms all random {jitter} {jitter} {jitterz} 4321 units box
 neighbor {skin} bin
 neigh_modify delay 0 every 1 check yes
 {lines}
@@ -77,7 +79,8 @@ def make_input(path, style, dim, n, nsteps):
         latt_density=1.0, n=n, zlo=-0.5 if dim == 2 else 0, zhi=0.5 if dim == 2 else n, m=m,
         Tv=T, skin=0.3 * dx, lines=spec["lines"].format(T=T if spec["thermal"] else 0, eta=eta, c=c,
                                                          rc=rc),
-        enforce2d="fix 2d all enforce2d" if dim == 2 else "", dt=0.002, nsteps=nsteps)
+        enforce2d="fix 2d all enforce2d" if dim == 2 else "", dt=0.002, nsteps=nsteps,
+        jitter=0.2 * dx, jitterz=0.0 if dim == 2 else 0.2 * dx)
     with open(path, "w") as f:
         f.write(text)
     return rc
