@@ -6,6 +6,8 @@
 #ifndef SDPD_KERNEL_H
 #define SDPD_KERNEL_H
 
+#include <cmath>
+
 namespace SDPD {
 
 // Quintic spline with support 3h; the cutoff r_c is 3h.
@@ -19,7 +21,9 @@ struct QuinticKernel {
 
   // dimensionless shape w(q) for 0 <= q < 3, written without branches (the pair
   // loops see q in random order, so branches would mispredict)
-  static inline double positive(double x) { return x > 0.0 ? x : 0.0; }    // maxsd, no libm call
+  // max(x, 0) without a branch (GCC turns x > 0 ? x : 0 into a jump); exact:
+  // x + |x| = 2x or 0
+  static inline double positive(double x) { return 0.5 * (x + std::fabs(x)); }
 
   static inline double w(double q)
   {
