@@ -195,9 +195,8 @@ void PairSDPDQuintic::update_eos_terms(int nall)
     const int itype = type[i];
     const double m = rmass ? rmass[i] : mass[itype];
     const double d = numdens[i];
-    const SDPD::TaitEOS eos(rho0[itype], soundspeed[itype], pback);
     massdens[i] = m * d;
-    pressure[i] = eos.pressure(massdens[i]);
+    pressure[i] = eos[itype].pressure(massdens[i]);
     invd2[i] = 1.0 / (d * d);
     pterm[i] = pressure[i] * invd2[i];
   }
@@ -434,11 +433,11 @@ void PairSDPDQuintic::setup()
                    "Pair style sdpd/quintic time-step limits: viscous {:.6g}, sound {:.6g}, "
                    "acceleration checked every {} steps; timestep {:.6g}\n",
                    dt_visc, dt_sound, check_every, dt);
-  if (dt > dt_visc)
+  if (dt > dt_visc && comm->me == 0)
     error->warning(FLERR,
                    "Pair style sdpd/quintic: timestep {} exceeds the viscous limit "
                    "0.125 h^2 rho0/eta = {:.6g}", dt, dt_visc);
-  if (dt > dt_sound)
+  if (dt > dt_sound && comm->me == 0)
     error->warning(FLERR,
                    "Pair style sdpd/quintic: timestep {} exceeds the sound (CFL) limit "
                    "0.25 h/c = {:.6g}", dt, dt_sound);
@@ -589,6 +588,10 @@ void PairSDPDQuintic::init_style()
   if (update->dt <= 0.0) error->all(FLERR, "Pair style sdpd/quintic: timestep must be > 0");
 
   neighbor->add_request(this);
+
+  eos.assign(atom->ntypes + 1, SDPD::TaitEOS());
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (eos_set[i]) eos[i] = SDPD::TaitEOS(rho0[i], soundspeed[i], pback);
 
   auto fixes = modify->get_fix_by_style("^rigid/noslip-boundary$");
   if (fixes.size() > 1)

@@ -20,6 +20,7 @@ PairStyle(sdpd/quintic,PairSDPDQuintic);
 
 namespace SDPD {
 struct QuinticKernel;
+struct TaitEOS;
 }
 
 namespace LAMMPS_NS {
@@ -75,6 +76,7 @@ class PairSDPDQuintic : public Pair {
   // per type pair
   double **cut;
   std::vector<SDPD::QuinticKernel> kernels;    // (ntypes+1)^2, index itype*(ntypes+1)+jtype
+  std::vector<SDPD::TaitEOS> eos;              // per type, built in init_style()
 
   // per atom (local + ghost)
   int nmax;

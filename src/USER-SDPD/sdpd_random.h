@@ -41,6 +41,10 @@ struct Philox4x32 {
   }
 };
 
+// second key word of every pair stream (the first is the seed); further blocks
+// of a stream use the next key values
+constexpr uint32_t pair_stream_key1 = 0x5D9Du;
+
 // uniform in the open interval (0,1)
 static inline double uniform_open(uint32_t x)
 {
@@ -122,7 +126,7 @@ inline void first_bits_loop(uint32_t seed, uint64_t step, Tag ti, const Tag *tj,
   const uint32_t s0 = uint32_t(step), s1 = uint32_t(step >> 32), a = uint32_t(ti);
   for (int k = 0; k < n; ++k) {
     const uint32_t b = uint32_t(tj[k]);
-    const Philox4x32 block(seed, 0x5D9Du, a < b ? a : b, a < b ? b : a, s0, s1);
+    const Philox4x32 block(seed, pair_stream_key1, a < b ? a : b, a < b ? b : a, s0, s1);
     bits[k] = uint64_t(block.v[0]) << 32 | block.v[1];
   }
 }
@@ -197,7 +201,7 @@ class PairStream {
     used_ = 0;
   }
 
-  static constexpr uint32_t key1_base = 0x5D9Du;
+  static constexpr uint32_t key1_base = pair_stream_key1;
   uint32_t seed_, c0_, c1_, c2_, c3_;
   uint32_t nblock_ = 0;
   uint32_t words_[4];
