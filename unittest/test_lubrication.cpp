@@ -1,0 +1,200 @@
+// Lubrication resistance, repulsion and the implicit pair update
+// (sdpd_lubrication.h) against closed forms, lubrication theory and
+// Brenner's exact sphere-wall series.
+#include "sdpd_lubrication.h"
+
+#include "gauss_legendre.h"
+
+#include <gtest/gtest.h>
+#include <cmath>
+
+using SDPD::SqueezeResistance;
+
+namespace {
+const double PI = SqueezeResistance::pi;
+
+// 2D Reynolds lubrication: squeeze force per unit length and approach speed of
+// two circles (radii a1, a2; a2 <= 0: plane) at gap s, F/V = 24 eta int_0^X x^2/h^3 dx
+// with the exact gap h(x), integrated over |x| < X = min radius / 4
+double reynolds_2d(double eta, double a1, double a2, double s)
+{
+  auto h = [&](double x) {
+    double g = s + a1 - std::sqrt(a1 * a1 - x * x);
+    if (a2 > 0.0) g += a2 - std::sqrt(a2 * a2 - x * x);
+    return g;
+  };
+  const GaussLegendre gl(40);
+  const double xmax = 0.25 * (a2 > 0.0 ? std::min(a1, a2) : a1);
+  const double width = std::sqrt(s * a1);    // the scale of the gap region
+  double sum = 0.0, lo = 0.0, hi = 0.05 * width;
+  while (lo < xmax) {
+    hi = std::min(hi, xmax);
+    sum += gl.integrate([&](double x) { return x * x / std::pow(h(x), 3); }, lo, hi);
+    lo = hi;
+    hi *= 1.5;
+  }
+  return 24.0 * eta * sum;
+}
+
+// Brenner (1961): exact resistance of a sphere moving normal to a plane wall,
+// in units of 6 pi eta a
+double brenner_perpendicular(double gap_over_a)
+{
+  const double al = std::acosh(1.0 + gap_over_a);
+  double sum = 0.0;
+  for (int n = 1; n < 20000; n++) {
+    const double m = n + 0.5;
+    const double num = 2.0 * std::sinh(2.0 * m * al) + (2.0 * n + 1.0) * std::sinh(2.0 * al);
+    const double den = 4.0 * std::sinh(m * al) * std::sinh(m * al) -
+        (2.0 * n + 1.0) * (2.0 * n + 1.0) * std::sinh(al) * std::sinh(al);
+    const double term = n * (n + 1.0) / ((2.0 * n - 1.0) * (2.0 * n + 3.0)) * (num / den - 1.0);
+    sum += term;
+    if (std::fabs(term) < 1e-15 * std::fabs(sum)) break;
+  }
+  return 4.0 / 3.0 * std::sinh(al) * sum;
+}
+}    // namespace
+
+TEST(Lubrication, EqualDisksClosedForm)
+{
+  const double eta = 8.46, a = 1.0;
+  for (double s : {0.001, 0.01, 0.1}) {
+    const double q = 2.0 * a / s;
+    const double expect = 0.5 * eta * (3.3322 * std::pow(q, 1.5) + 12.829 * std::sqrt(q));
+    EXPECT_NEAR(SqueezeResistance::disks(eta, a, a, s), expect, 2e-4 * expect);
+  }
+  EXPECT_NEAR(SqueezeResistance::A1, 3.0 * PI * std::sqrt(2.0) / 4.0, 1e-14);
+  EXPECT_NEAR(SqueezeResistance::A2, 231.0 * PI * std::sqrt(2.0) / 80.0, 1e-13);
+}
+
+// the leading term is lubrication theory for equal disks, unequal disks and
+// a disk at a wall: the ratio tends to 1 as s -> 0 (next term O(sqrt(s/R)))
+TEST(Lubrication, DisksFollowReynoldsTheory)
+{
+  const double eta = 2.0;
+  const double cases[3][2] = {{1.0, 1.0}, {1.0, 3.0}, {1.0, -1.0}};
+  for (const auto &c : cases) {
+    const double a1 = c[0], a2 = c[1];
+    const double reduced = a2 > 0 ? a1 * a2 / (a1 + a2) : a1;
+    for (double s : {1e-5, 1e-4}) {
+      const double theory = reynolds_2d(eta, a1, a2, s);
+      const double leading = 3.0 * std::sqrt(2.0) * PI * eta * std::pow(reduced / s, 1.5);
+      EXPECT_NEAR(theory / leading, 1.0, 3.0 * std::sqrt(s / reduced)) << a1 << " " << a2 << " " << s;
+      const double ours = SqueezeResistance::disks(eta, a1, a2, s);
+      EXPECT_NEAR(ours / theory, 1.0, 5.0 * std::sqrt(s / reduced)) << a1 << " " << a2 << " " << s;
+    }
+  }
+}
+
+TEST(Lubrication, SpheresJeffreyOnishi)
+{
+  const double eta = 1.5, a = 2.0;
+  for (double s : {0.002, 0.02, 0.2}) {
+    const double xi = s / a;
+    const double expect = 6.0 * PI * eta * a * (0.25 / xi + 9.0 / 40.0 * std::log(1.0 / xi));
+    EXPECT_NEAR(SqueezeResistance::spheres(eta, a, a, s), expect, 1e-12 * expect);
+    // unequal radii: the force on a equals the force on b
+    EXPECT_NEAR(SqueezeResistance::spheres(eta, 1.0, 3.0, s),
+                SqueezeResistance::spheres(eta, 3.0, 1.0, s), 1e-12 * expect);
+  }
+  // wall limit: the leading term of a very large sphere is the wall's
+  const double big = SqueezeResistance::spheres(eta, 1.0, 1e7, 1e-5);
+  const double wall = SqueezeResistance::spheres(eta, 1.0, -1.0, 1e-5);
+  EXPECT_NEAR(big / wall, 1.0, 2e-4);
+}
+
+// sphere-wall: ours lacks only Brenner's O(1) constant 0.971 (Cox and Brenner 1967)
+TEST(Lubrication, SphereWallAgainstBrenner)
+{
+  for (double s : {0.003, 0.01}) {
+    const double exact = brenner_perpendicular(s);
+    const double ours = SqueezeResistance::spheres(1.0, 1.0, -1.0, s) / (6.0 * PI);
+    EXPECT_NEAR(exact - ours, 0.971, 0.03) << s;
+  }
+  // Brenner's series itself: lambda = 3.0361 at alpha = 1, 1.8375 at alpha = 1.5 (his table)
+  EXPECT_NEAR(brenner_perpendicular(std::cosh(1.0) - 1.0), 3.0361, 2e-4);
+  EXPECT_NEAR(brenner_perpendicular(std::cosh(1.5) - 1.0), 1.8375, 2e-4);
+}
+
+TEST(Lubrication, CorrectionVanishesAtCutoffAndIsPositiveBelow)
+{
+  for (int dim : {2, 3}) {
+    const double sc = 0.15;
+    EXPECT_EQ(SqueezeResistance::correction(dim, 1.0, 1.0, 1.0, sc, sc), 0.0);
+    EXPECT_EQ(SqueezeResistance::correction(dim, 1.0, 1.0, 1.0, 0.3, sc), 0.0);
+    double last = 0.0;
+    for (double s = sc * 0.99; s > 1e-4; s *= 0.5) {
+      const double c = SqueezeResistance::correction(dim, 1.0, 1.0, 1.0, s, sc);
+      EXPECT_GT(c, last);
+      last = c;
+    }
+  }
+}
+
+TEST(Lubrication, Repulsion)
+{
+  const double f0 = 0.9, tau = 100.0;
+  EXPECT_NEAR(SDPD::repulsion(f0, tau, 0.01), f0 * tau * std::exp(-1.0) / (1.0 - std::exp(-1.0)), 1e-12);
+  EXPECT_NEAR(SDPD::repulsion(f0, tau, 1e-9) * 1e-9, f0, 1e-6);    // F0/s at contact
+  EXPECT_LT(SDPD::repulsion(f0, tau, 5.0 / tau), 0.0068 * f0 * tau);
+}
+
+// the implicit update: equal and opposite impulses, tangential velocity
+// untouched, the normal relative velocity divided by 1 + k/mu
+TEST(Lubrication, ImplicitSqueezeUpdate)
+{
+  const double e[3] = {0.6, 0.8, 0.0};
+  double va[3] = {1.0, -2.0, 0.5}, vb[3] = {-0.3, 0.7, 0.1};
+  const double ma = 2.0, mb = 5.0, k = 37.0;
+  const double ima[3] = {1 / ma, 1 / ma, 1 / ma}, imb[3] = {1 / mb, 1 / mb, 1 / mb};
+  const double p0[3] = {ma * va[0] + mb * vb[0], ma * va[1] + mb * vb[1], ma * va[2] + mb * vb[2]};
+  const double u0 = (va[0] - vb[0]) * e[0] + (va[1] - vb[1]) * e[1];
+  const double t0 = (va[0] - vb[0]) * e[1] - (va[1] - vb[1]) * e[0];
+  SDPD::implicit_squeeze(k, e, va, ima, vb, imb);
+  const double mu = ma * mb / (ma + mb);
+  EXPECT_NEAR((va[0] - vb[0]) * e[0] + (va[1] - vb[1]) * e[1], u0 / (1.0 + k / mu), 1e-14);
+  EXPECT_NEAR((va[0] - vb[0]) * e[1] - (va[1] - vb[1]) * e[0], t0, 1e-14);
+  for (int d = 0; d < 3; d++) EXPECT_NEAR(ma * va[d] + mb * vb[d], p0[d], 1e-14);
+
+  // against a wall (inverse mass 0): the wall keeps its velocity
+  double vw[3] = {0.2, 0.0, 0.0};
+  const double zero[3] = {0.0, 0.0, 0.0};
+  SDPD::implicit_squeeze(k, e, va, ima, vw, zero);
+  EXPECT_DOUBLE_EQ(vw[0], 0.2);
+  EXPECT_DOUBLE_EQ(vw[1], 0.0);
+}
+
+// N implicit sub-steps converge to the exact exponential decay of the squeeze
+// mode, u(t) = u0 exp(-c t/mu), at first order; explicit sub-steps diverge for
+// c dt_s/mu > 2
+TEST(Lubrication, SubStepsConvergeToExponentialDecay)
+{
+  double c = 5.0;
+  const double mu = 0.5, dt = 0.1, e[3] = {1.0, 0.0, 0.0};
+  const double im[3] = {1.0, 1.0, 1.0};    // two unit masses: mu = 1/2
+  const double exact = std::exp(-c * dt / mu);
+  double last_err = 1e300;
+  for (int n : {64, 128, 256, 512}) {
+    double va[3] = {1.0, 0, 0}, vb[3] = {0, 0, 0};
+    for (int k = 0; k < n; k++) SDPD::implicit_squeeze(c * dt / n, e, va, im, vb, im);
+    const double err = std::fabs((va[0] - vb[0]) - exact);
+    EXPECT_LT(err, last_err * 0.6);
+    last_err = err;
+  }
+  EXPECT_LT(last_err, 0.02 * exact);
+
+  auto explicit_run = [&](int n) {
+    double va[3] = {1.0, 0, 0}, vb[3] = {0, 0, 0};
+    for (int k = 0; k < n; k++) {
+      const double impulse = SDPD::explicit_squeeze(c * dt / n, e, va, vb);
+      va[0] += impulse;
+      vb[0] -= impulse;
+    }
+    return va[0] - vb[0];
+  };
+  c = 50.0;    // c dt/mu = 10
+  EXPECT_GT(std::fabs(explicit_run(4)), 1.0);    // c dt_s/mu = 2.5: grows
+  EXPECT_LT(std::fabs(explicit_run(8)), 0.01);   // 1.25: decays
+  const double exact10 = std::exp(-10.0);
+  EXPECT_NEAR(explicit_run(8192), exact10, 0.01 * exact10);
+}
