@@ -123,7 +123,7 @@ NoslipBoundaryArgs::NoslipBoundaryArgs(LAMMPS *lmp, int narg, char **arg)
 FixRigidNoslipBoundary::FixRigidNoslipBoundary(LAMMPS *lmp, int narg, char **arg) :
     NoslipBoundaryArgs(lmp, narg, arg),
     FixRigid(lmp, (int) rigid_argv.size(), rigid_argv.data()), nmax_b(0), solid(nullptr),
-    bdata(nullptr), checked(false)
+    bdata(nullptr), checked(false), stage(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(cite_noslip);
   if (shape == SHAPE_NONE && (int) walls.size() < nbody)
@@ -270,6 +270,49 @@ void FixRigidNoslipBoundary::wall_plane(int ib, double n[3], double off[3]) cons
 {
   MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_normal_body[3 * ib], n);
   MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], &wall_offset_body[3 * ib], off);
+}
+
+/* ----------------------------------------------------------------------
+   integration with an attached stage: fix rigid's half kick, the stage on
+   the velocities (implicit lubrication), then fix rigid's drift and rotation.
+   Without a stage this is fix rigid's step, operation for operation.
+------------------------------------------------------------------------- */
+
+void FixRigidNoslipBoundary::initial_integrate(int vflag)
+{
+  if (!stage) {
+    FixRigid::initial_integrate(vflag);
+    return;
+  }
+  for (int ib = 0; ib < nbody; ib++) {
+    const double dtfm = dtf / masstotal[ib];
+    for (int d = 0; d < 3; d++) {
+      vcm[ib][d] += dtfm * fcm[ib][d] * fflag[ib][d];
+      angmom[ib][d] += dtf * torque[ib][d] * tflag[ib][d];
+    }
+  }
+  stage->velocity_stage();
+  for (int ib = 0; ib < nbody; ib++) {
+    for (int d = 0; d < 3; d++) xcm[ib][d] += dtv * vcm[ib][d];
+    MathExtra::angmom_to_omega(angmom[ib], ex_space[ib], ey_space[ib], ez_space[ib], inertia[ib],
+                               omega[ib]);
+    MathExtra::richardson(quat[ib], angmom[ib], omega[ib], inertia[ib], dtq);
+    MathExtra::q_to_exyz(quat[ib], ex_space[ib], ey_space[ib], ez_space[ib]);
+  }
+  v_init(vflag);
+  set_xv();
+}
+
+void FixRigidNoslipBoundary::compute_forces_and_torques()
+{
+  FixRigid::compute_forces_and_torques();
+  if (stage) stage->body_forces();
+}
+
+void FixRigidNoslipBoundary::setup(int vflag)
+{
+  FixRigid::setup(vflag);    // sums the body forces itself, not through the function above
+  if (stage) stage->body_forces();
 }
 
 /* ----------------------------------------------------------------------

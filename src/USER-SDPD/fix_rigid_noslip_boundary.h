@@ -44,10 +44,40 @@ struct NoslipBoundaryArgs {
 
 class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
  public:
+  // A stage acting on the body velocities inside the step (fix lubricate/split):
+  // velocity_stage() runs after the half kick and before the drift (positions
+  // R^n, velocities V^n + F^n dt/M), body_forces() after the body forces are
+  // summed at R^(n+1) (and in setup), to add forces to them.
+  class BodyStage {
+   public:
+    virtual void velocity_stage() = 0;
+    virtual void body_forces() = 0;
+
+   protected:
+    ~BodyStage() = default;    // never deleted through this interface
+  };
+  void attach_stage(BodyStage *s) { stage = s; }
+  const BodyStage *attached_stage() const { return stage; }
+
+  // body data for the stage, identical on every rank (fix rigid replicates it)
+  int body_count() const { return nbody; }
+  double **body_center() { return xcm; }
+  double **body_velocity() { return vcm; }
+  double **body_force() { return fcm; }
+  const double *body_mass() const { return masstotal; }
+  double **body_force_flags() { return fflag; }
+  double radius_of(int ib) const { return body_radius[ib]; }
+  bool is_plane_wall(int ib) const { return is_wall[ib] != 0; }
+  void wall_plane(int ib, double n[3], double off[3]) const;
+  tagint body_id(int ib) const { return body2mol ? body2mol[ib] : ib + 1; }
+  const int *atom_body() const { return body; }
+
   FixRigidNoslipBoundary(class LAMMPS *, int, char **);
   ~FixRigidNoslipBoundary() override;
   int setmask() override;
   void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
   void setup_pre_force(int) override;
   void pre_force(int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
@@ -66,10 +96,11 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   int *solid;           // per atom (local + ghost): body index, -1 if none
   double **bdata;       // per atom: the record of sdpd_boundary.h (SDPD::B_NCOL columns)
   bool checked;
+  BodyStage *stage;
 
+  void compute_forces_and_torques() override;
   void full_solid_mass_and_inertia();
   void set_wall_geometry();
-  void wall_plane(int ib, double n[3], double off[3]) const;
   void fill_boundary_data();
   void check_setup();
   double solid_density(int ibody) const;

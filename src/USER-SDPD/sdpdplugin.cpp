@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_lubricate_split.h"
 #include "fix_rigid_noslip_boundary.h"
 #include "pair_sdpd_quintic.h"
 
@@ -19,6 +20,11 @@ static Pair *sdpd_quintic_creator(LAMMPS *lmp)
 static Fix *noslip_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixRigidNoslipBoundary(lmp, argc, argv);
+}
+
+static Fix *lubricate_split_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixLubricateSplit(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -39,5 +45,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "rigid/noslip-boundary";
   plugin.info = "USER-SDPD rigid solids with an exact no-slip surface";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &noslip_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "lubricate/split";
+  plugin.info = "USER-SDPD implicit pairwise lubrication and repulsion between solids";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &lubricate_split_creator;
   (*register_plugin)(&plugin, lmp);
 }

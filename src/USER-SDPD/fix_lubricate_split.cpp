@@ -1,0 +1,541 @@
+/* ----------------------------------------------------------------------
+   USER-SDPD package for LAMMPS
+
+   fix lubricate/split (Bian and Ellero, Comput. Phys. Commun. 185, 53, 2014):
+   below a gap s_c the analytic squeeze force, shifted by its value at s_c
+   (the part SPH resolves), acts between solids and between solids and
+   walls. It is integrated implicitly, pair by pair in sequence, over
+   2^m sweeps of dt/2^m, m chosen each step by comparing with 2^(m-1)
+   sweeps. A DLVO-type repulsion enters the body forces (velocity Verlet).
+
+   fix rigid replicates all body data on every rank, so every rank does the
+   same work on the same numbers and holds identical body velocities; no
+   communication is needed. Pairs are found with a cell list of the body
+   centres (linear in the number of solids).
+------------------------------------------------------------------------- */
+
+#include "fix_lubricate_split.h"
+
+#include "sdpd_lubrication.h"
+
+#include "atom.h"
+#include "citeme.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
+#include "respa.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using SDPD::SqueezeResistance;
+
+namespace {
+const char cite_split[] =
+    "fix lubricate/split command: doi:10.1016/j.cpc.2013.08.019\n\n"
+    "@Article{Bian2014,\n"
+    " author = {X. Bian and M. Ellero},\n"
+    " title = {A splitting integration scheme for the {SPH} simulation of concentrated"
+    " particle suspensions},\n"
+    " journal = {Comput.\\ Phys.\\ Commun.}, year = 2014, volume = 185, pages = {53--62}\n}\n\n";
+const char *const STYLE = "lubricate/split";
+enum { NVECTOR = 7 };
+
+int exponent_of(LAMMPS *lmp, const char *word, const char *what)
+{
+  const int n = utils::inumeric(FLERR, word, false, lmp);
+  int m = 0;
+  while ((1 << m) < n && m < 30) m++;
+  if (n < 1 || (1 << m) != n)
+    lmp->error->all(FLERR, "Fix {}: {} sweep count must be a power of 2, got {}", STYLE, what, word);
+  return m;
+}
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   fix ID group lubricate/split rigid-ID keyword value ...
+------------------------------------------------------------------------- */
+
+FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), rigid(nullptr), dim(domain->dimension), sc(-1.0), eta(-1.0), f0(0.0),
+    rep_length(-1.0), rep_cut_factor(5.0), tol(1e-3), exp_first(1), exp_max(12),
+    explicit_substeps(0), eta_used(0.0), sc_used(0.0), tau_inv(0.0), rep_cut(0.0), radius_max(0.0), sweep_exp(1), steps(0), sweeps_total(0),
+    steps_at_max(0), last_sweeps(0), n_lubricated(0), n_repelling(0), last_residual(0.0),
+    min_gap(0.0), warned_max(false)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_split);
+  if (narg < 4) utils::missing_cmd_args(FLERR, "fix lubricate/split", error);
+  rigid_id = arg[3];
+
+  int iarg = 4;
+  auto need = [&](int n, const char *kw) {
+    if (iarg + n > narg) utils::missing_cmd_args(FLERR, std::string("fix lubricate/split ") + kw, error);
+  };
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (kw == "sc") {
+      need(2, "sc");
+      sc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (sc <= 0.0) error->all(FLERR, "Fix {}: sc must be > 0, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "eta") {
+      need(2, "eta");
+      eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (eta <= 0.0) error->all(FLERR, "Fix {}: eta must be > 0, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "repulsion") {
+      need(3, "repulsion");
+      f0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (f0 < 0.0) error->all(FLERR, "Fix {}: repulsion F0 must be >= 0, got {}", STYLE, arg[iarg + 1]);
+      if (strcmp(arg[iarg + 2], "auto") != 0) {
+        rep_length = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (rep_length <= 0.0)
+          error->all(FLERR, "Fix {}: repulsion length 1/tau must be > 0, got {}", STYLE, arg[iarg + 2]);
+      }
+      iarg += 3;
+    } else if (kw == "rep_cut") {
+      need(2, "rep_cut");
+      rep_cut_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rep_cut_factor <= 0.0)
+        error->all(FLERR, "Fix {}: rep_cut must be > 0, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "tol") {
+      need(2, "tol");
+      tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (tol < 0.0 || tol >= 1.0)
+        error->all(FLERR, "Fix {}: tol must be >= 0 and < 1, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "sweeps") {
+      need(3, "sweeps");
+      exp_first = exponent_of(lmp, arg[iarg + 1], "initial");
+      exp_max = exponent_of(lmp, arg[iarg + 2], "maximum");
+      if (exp_max < exp_first)
+        error->all(FLERR, "Fix {}: maximum sweep count {} is below the initial one {}", STYLE,
+                   arg[iarg + 2], arg[iarg + 1]);
+      iarg += 3;
+    } else if (kw == "explicit") {
+      need(2, "explicit");
+      explicit_substeps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (explicit_substeps < 1)
+        error->all(FLERR, "Fix {}: explicit sub-step count must be >= 1, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Fix {}: unknown keyword {}", STYLE, kw);
+    }
+  }
+  // the adaptive search compares 2^m with 2^(m-1) sweeps
+  if (tol > 0.0) {
+    exp_first = MAX(exp_first, 1);
+    exp_max = MAX(exp_max, exp_first);
+  }
+  sweep_exp = exp_first;
+
+  vector_flag = 1;
+  size_vector = NVECTOR;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+  dynamic_group_allow = 0;
+}
+
+FixLubricateSplit::~FixLubricateSplit()
+{
+  // detach from the rigid fix if it still exists
+  auto *fix = modify ? modify->get_fix_by_id(rigid_id) : nullptr;
+  auto *r = dynamic_cast<FixRigidNoslipBoundary *>(fix);
+  if (r && r->attached_stage() == this) r->attach_stage(nullptr);
+}
+
+int FixLubricateSplit::setmask()
+{
+  return 0;    // called by the rigid fix inside its integration
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLubricateSplit::init()
+{
+  auto *fix = modify->get_fix_by_id(rigid_id);
+  if (!fix) error->all(FLERR, "Fix {}: rigid fix ID {} does not exist", STYLE, rigid_id);
+  rigid = dynamic_cast<FixRigidNoslipBoundary *>(fix);
+  if (!rigid)
+    error->all(FLERR, "Fix {}: fix {} is {}, not rigid/noslip-boundary", STYLE, rigid_id, fix->style);
+  if (rigid->attached_stage() && rigid->attached_stage() != this)
+    error->all(FLERR, "Fix {}: fix {} already has a lubrication fix", STYLE, rigid_id);
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix {} does not support run_style respa", STYLE);
+  rigid->attach_stage(this);
+
+  // viscosity and cutoff of the pair style
+  int pdim;
+  double rc = 0.0;
+  auto **cut = force->pair ? (double **) force->pair->extract("cut", pdim) : nullptr;
+  if (cut)
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++) rc = MAX(rc, cut[i][j]);
+  if (eta < 0.0) {
+    auto *visc = force->pair ? (double *) force->pair->extract("viscosity", pdim) : nullptr;
+    if (!visc) error->all(FLERR, "Fix {}: no viscosity: use pair style sdpd/quintic or keyword eta", STYLE);
+    eta_used = *visc;
+  } else {
+    eta_used = eta;
+  }
+  sc_used = sc > 0.0 ? sc : 0.5 * rc;
+  if (sc_used <= 0.0) error->all(FLERR, "Fix {}: no pair cutoff to take s_c from: give sc", STYLE);
+  if (rc > 0.0 && sc_used > rc)
+    error->all(FLERR, "Fix {}: sc {} is beyond the pair cutoff {}", STYLE, sc_used, rc);
+
+  // bodies: which take part, inverse masses, radii
+  const int nbody = rigid->body_count();
+  std::vector<int> local(nbody, 0);
+  const int *body = rigid->atom_body();
+  for (int i = 0; i < atom->nlocal; i++)
+    if (body[i] >= 0 && (atom->mask[i] & groupbit)) local[body[i]] = 1;
+  active.assign(nbody, 0);
+  MPI_Allreduce(local.data(), active.data(), nbody, MPI_INT, MPI_MAX, world);
+
+  inv_mass.assign(3 * nbody, 0.0);
+  double **fflag = rigid->body_force_flags();
+  const double *mass = rigid->body_mass();
+  double radius_min = 1e300;
+  radius_max = 0.0;
+  for (int ib = 0; ib < nbody; ib++) {
+    for (int d = 0; d < 3; d++) inv_mass[3 * ib + d] = fflag[ib][d] / mass[ib];
+    if (active[ib] && !rigid->is_plane_wall(ib)) {
+      radius_min = MIN(radius_min, rigid->radius_of(ib));
+      radius_max = MAX(radius_max, rigid->radius_of(ib));
+    }
+  }
+  if (radius_max == 0.0) radius_min = 0.0;
+  tau_inv = rep_length > 0.0 ? rep_length : 0.01 * radius_min;
+  rep_cut = (f0 > 0.0 && tau_inv > 0.0) ? rep_cut_factor * tau_inv : 0.0;
+
+  // pairs are found by minimum image: the range must stay below half the box
+  const double reach = 2.0 * radius_max + MAX(sc_used, rep_cut);
+  for (int d = 0; d < dim; d++)
+    if (domain->periodicity[d] && reach >= 0.5 * domain->prd[d])
+      error->all(FLERR, "Fix {}: two radii plus the interaction range ({}) exceed half the periodic "
+                 "box length {} in dimension {}", STYLE, reach, domain->prd[d], d + 1);
+
+  v_start.assign(3 * nbody, 0.0);
+  v_fine = v_coarse = v_trial = v_start;
+  j_fine = j_coarse = j_trial = v_start;
+  prescribed_force.assign(3 * nbody, 0.0);
+  steps = sweeps_total = steps_at_max = 0;
+  warned_max = false;
+}
+
+/* ----------------------------------------------------------------------
+   pairs of active solids (and solid-wall pairs) with gap below range, at
+   the current body positions, in an order that depends only on the body
+   data (identical on every rank); lubrication: also their coefficients
+------------------------------------------------------------------------- */
+
+void FixLubricateSplit::find_pairs(double range, bool lubrication)
+{
+  pairs.clear();
+  min_gap = range;
+  const int nbody = rigid->body_count();
+  double **x = rigid->body_center();
+
+  auto add_pair = [&](int a, int b, const double e[3], double gap) {
+    if (gap <= 0.0)
+      error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g}) at step {}", STYLE,
+                 rigid->body_id(a), rigid->body_id(b), gap, update->ntimestep);
+    min_gap = MIN(min_gap, gap);
+    if (gap >= range) return;
+    NearPair p{a, b, {e[0], e[1], e[2]}, gap, 0.0};
+    if (lubrication) {
+      const double ra = rigid->radius_of(a), rb = rigid->is_plane_wall(b) ? -1.0 : rigid->radius_of(b);
+      p.c = SqueezeResistance::correction(dim, eta_used, ra, rb, gap, sc_used);
+    }
+    pairs.push_back(p);
+  };
+
+  // solid-wall
+  std::vector<int> spheres, walls;
+  for (int ib = 0; ib < nbody; ib++)
+    if (active[ib]) (rigid->is_plane_wall(ib) ? walls : spheres).push_back(ib);
+  for (int a : spheres)
+    for (int w : walls) {
+      double n[3], off[3];
+      rigid->wall_plane(w, n, off);
+      double gap = -rigid->radius_of(a);
+      for (int d = 0; d < 3; d++) gap += (x[a][d] - x[w][d] - off[d]) * n[d];
+      if (gap < range || gap <= 0.0) add_pair(a, w, n, gap);
+    }
+
+  // solid-solid: cell list of the centres, cells at least as large as the reach
+  const double reach = 2.0 * radius_max + range;
+  int ncell[3] = {1, 1, 1};
+  double cell_len[3] = {1.0, 1.0, 1.0};
+  for (int d = 0; d < dim; d++) {
+    int n = (int) (domain->prd[d] / reach);
+    // periodic: fewer than 3 cells would visit a neighbour cell twice
+    if (n < 3) n = 1;
+    ncell[d] = MAX(n, 1);
+    cell_len[d] = domain->prd[d] / ncell[d];
+  }
+  const int ncells = ncell[0] * ncell[1] * ncell[2];
+  std::vector<int> head(ncells, -1), next(nbody, -1), cell_of(nbody, 0), coords(3 * nbody, 0);
+  // insert in reverse so each cell lists its bodies in increasing index
+  for (int k = (int) spheres.size() - 1; k >= 0; k--) {
+    const int ib = spheres[k];
+    int c[3];
+    for (int d = 0; d < 3; d++) {
+      double t = (x[ib][d] - domain->boxlo[d]) / cell_len[d];
+      int ic = (int) std::floor(t);
+      if (domain->periodicity[d]) ic = ((ic % ncell[d]) + ncell[d]) % ncell[d];
+      c[d] = MAX(0, MIN(ncell[d] - 1, ic));
+      coords[3 * ib + d] = c[d];
+    }
+    cell_of[ib] = (c[2] * ncell[1] + c[1]) * ncell[0] + c[0];
+    next[ib] = head[cell_of[ib]];
+    head[cell_of[ib]] = ib;
+  }
+  const int span[3] = {ncell[0] > 1 ? 1 : 0, ncell[1] > 1 ? 1 : 0, ncell[2] > 1 ? 1 : 0};
+  for (int a : spheres) {
+    for (int oz = -span[2]; oz <= span[2]; oz++)
+      for (int oy = -span[1]; oy <= span[1]; oy++)
+        for (int ox = -span[0]; ox <= span[0]; ox++) {
+          const int off[3] = {ox, oy, oz};
+          int c[3];
+          bool inside = true;
+          for (int d = 0; d < 3; d++) {
+            c[d] = coords[3 * a + d] + off[d];
+            if (c[d] < 0 || c[d] >= ncell[d]) {
+              if (!domain->periodicity[d]) inside = false;
+              c[d] = (c[d] + ncell[d]) % ncell[d];
+            }
+          }
+          if (!inside) continue;
+          for (int b = head[(c[2] * ncell[1] + c[1]) * ncell[0] + c[0]]; b >= 0; b = next[b]) {
+            if (b <= a) continue;
+            double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+            domain->minimum_image(del);
+            const double r = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+            const double gap = r - rigid->radius_of(a) - rigid->radius_of(b);
+            if (gap < range || gap <= 0.0) {
+              const double e[3] = {del[0] / r, del[1] / r, del[2] / r};
+              add_pair(a, b, e, gap);
+            }
+          }
+        }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the lubrication stage on the body velocities (after the half kick)
+------------------------------------------------------------------------- */
+
+void FixLubricateSplit::velocity_stage()
+{
+  steps++;
+  std::fill(prescribed_force.begin(), prescribed_force.end(), 0.0);
+  find_pairs(sc_used, true);
+  n_lubricated = (int) pairs.size();
+  last_sweeps = 0;
+  last_residual = 0.0;
+  if (pairs.empty()) return;
+
+  const int nbody = rigid->body_count();
+  double **v = rigid->body_velocity();
+  for (int ib = 0; ib < nbody; ib++)
+    for (int d = 0; d < 3; d++) v_start[3 * ib + d] = v[ib][d];
+
+  if (explicit_substeps > 0) {
+    solve_explicit(explicit_substeps, v_fine, j_fine);
+    last_sweeps = explicit_substeps;
+  } else if (tol == 0.0) {
+    solve_implicit(1 << sweep_exp, v_fine, j_fine);
+    last_sweeps = 1 << sweep_exp;
+  } else {
+    adaptive_solve();
+  }
+  sweeps_total += last_sweeps;
+
+  for (int ib = 0; ib < nbody; ib++)
+    for (int d = 0; d < 3; d++) v[ib][d] = v_fine[3 * ib + d];
+  const double dt = update->dt;
+  for (size_t k = 0; k < j_fine.size(); k++) prescribed_force[k] = j_fine[k] / dt;
+}
+
+// 2^m against 2^(m-1) sweeps; coarser while that stays below tol, finer until
+// it does (or the maximum); keep the finer of the last compared pair
+void FixLubricateSplit::adaptive_solve()
+{
+  int m = MAX(sweep_exp, 1);
+  solve_implicit(1 << m, v_fine, j_fine);
+  solve_implicit(1 << (m - 1), v_coarse, j_coarse);
+  double e = relative_change(v_fine, v_coarse);
+  if (e < tol) {
+    while (m > 1) {
+      solve_implicit(1 << (m - 2), v_trial, j_trial);
+      const double e2 = relative_change(v_coarse, v_trial);
+      if (e2 >= tol) break;
+      std::swap(v_fine, v_coarse);
+      std::swap(j_fine, j_coarse);
+      std::swap(v_coarse, v_trial);
+      std::swap(j_coarse, j_trial);
+      e = e2;
+      m--;
+    }
+  } else {
+    while (e >= tol && m < exp_max) {
+      m++;
+      std::swap(v_coarse, v_fine);
+      std::swap(j_coarse, j_fine);
+      solve_implicit(1 << m, v_fine, j_fine);
+      e = relative_change(v_fine, v_coarse);
+    }
+    if (e >= tol) {
+      steps_at_max++;
+      if (!warned_max && comm->me == 0)
+        error->warning(FLERR, "Fix {}: {} sweeps did not reach tol {} at step {} (change {:.3g}); "
+                       "further such steps are counted in the fix output", STYLE, 1 << m, tol,
+                       update->ntimestep, e);
+      warned_max = true;
+    }
+  }
+  sweep_exp = m;
+  last_sweeps = 1 << m;
+  last_residual = e;
+}
+
+void FixLubricateSplit::accumulate_prescribed(const NearPair &p, double impulse,
+                                              std::vector<double> &j) const
+{
+  for (int d = 0; d < 3; d++) {
+    if (inv_mass[3 * p.a + d] == 0.0) j[3 * p.a + d] += impulse * p.e[d];
+    if (inv_mass[3 * p.b + d] == 0.0) j[3 * p.b + d] -= impulse * p.e[d];
+  }
+}
+
+// nsweep sweeps of dt/nsweep over the pairs in sequence, each pair updated
+// implicitly with the latest velocities (Gauss-Seidel)
+void FixLubricateSplit::solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j)
+{
+  v = v_start;
+  std::fill(j.begin(), j.end(), 0.0);
+  const double dts = update->dt / nsweep;
+  for (int s = 0; s < nsweep; s++)
+    for (const auto &p : pairs) {
+      const double impulse = SDPD::implicit_squeeze(p.c * dts, p.e, &v[3 * p.a], &inv_mass[3 * p.a],
+                                                    &v[3 * p.b], &inv_mass[3 * p.b]);
+      accumulate_prescribed(p, impulse, j);
+    }
+}
+
+// forward Euler sub-steps: all pair impulses from the same velocities
+void FixLubricateSplit::solve_explicit(int nsub, std::vector<double> &v, std::vector<double> &j)
+{
+  v = v_start;
+  std::fill(j.begin(), j.end(), 0.0);
+  explicit_impulse.resize(pairs.size());
+  const double dts = update->dt / nsub;
+  for (int s = 0; s < nsub; s++) {
+    for (size_t k = 0; k < pairs.size(); k++) {
+      const auto &p = pairs[k];
+      explicit_impulse[k] = SDPD::explicit_squeeze(p.c * dts, p.e, &v[3 * p.a], &v[3 * p.b]);
+    }
+    for (size_t k = 0; k < pairs.size(); k++) {
+      const auto &p = pairs[k];
+      const double impulse = explicit_impulse[k];
+      for (int d = 0; d < 3; d++) {
+        v[3 * p.a + d] += impulse * inv_mass[3 * p.a + d] * p.e[d];
+        v[3 * p.b + d] -= impulse * inv_mass[3 * p.b + d] * p.e[d];
+      }
+      accumulate_prescribed(p, impulse, j);
+    }
+  }
+}
+
+// ||fine - coarse|| / ||fine|| over the velocities of all free bodies
+double FixLubricateSplit::relative_change(const std::vector<double> &fine,
+                                          const std::vector<double> &coarse) const
+{
+  double diff = 0.0, norm = 0.0;
+  for (size_t k = 0; k < fine.size(); k++) {
+    if (inv_mass[k] == 0.0) continue;
+    diff += (fine[k] - coarse[k]) * (fine[k] - coarse[k]);
+    norm += fine[k] * fine[k];
+  }
+  if (diff == 0.0) return 0.0;
+  return norm > 0.0 ? std::sqrt(diff / norm) : 1e300;
+}
+
+/* ----------------------------------------------------------------------
+   repulsion at the current positions into the body forces; the lubrication
+   impulse of the step on prescribed bodies (walls) as a force, for output
+------------------------------------------------------------------------- */
+
+void FixLubricateSplit::body_forces()
+{
+  find_pairs(MAX(sc_used, rep_cut), false);
+  double **fcm = rigid->body_force();
+  n_repelling = 0;
+  if (f0 > 0.0) {
+    const double tau = 1.0 / tau_inv;
+    for (const auto &p : pairs) {
+      if (p.gap > rep_cut) continue;
+      n_repelling++;
+      const double f = SDPD::repulsion(f0, tau, p.gap);
+      for (int d = 0; d < 3; d++) {
+        fcm[p.a][d] += f * p.e[d];
+        fcm[p.b][d] -= f * p.e[d];
+      }
+    }
+  }
+  for (int ib = 0; ib < rigid->body_count(); ib++)
+    for (int d = 0; d < 3; d++) fcm[ib][d] += prescribed_force[3 * ib + d];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixLubricateSplit::compute_vector(int i)
+{
+  switch (i) {
+    case 0:
+      return steps ? (double) sweeps_total / steps : 0.0;
+    case 1:
+      return last_sweeps;
+    case 2:
+      return last_residual;
+    case 3:
+      return n_lubricated;
+    case 4:
+      return n_repelling;
+    case 5:
+      return min_gap;
+    default:
+      return (double) steps_at_max;
+  }
+}
+
+// the current sweep exponent, so a restarted run takes the same sweeps
+void FixLubricateSplit::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double list[1] = {(double) sweep_exp};
+  int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 1, fp);
+}
+
+void FixLubricateSplit::restart(char *buf)
+{
+  const auto *list = (double *) buf;
+  sweep_exp = MAX(0, MIN(exp_max, (int) list[0]));
+}
+
+double FixLubricateSplit::memory_usage()
+{
+  return (double) (pairs.capacity() * sizeof(NearPair)) +
+      (double) (10 * v_start.size() + explicit_impulse.capacity()) * sizeof(double);
+}
