@@ -92,7 +92,8 @@ set_tests_properties(plugin:load PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # ---- validation, quick forms (tools/validate --quick CASE) ----------------------
-foreach(case tgv2d shearwave3d thermal momentum decomposition channel drag2d bodies_mpi)
+foreach(case tgv2d shearwave3d thermal momentum decomposition channel drag2d bodies_mpi
+             squeeze3d lubrication_mpi)
   add_test(NAME validate-quick:${case}
            COMMAND /usr/bin/python3 ${SDPD_DIR}/tools/validate --quick ${case}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/validate-quick)
@@ -145,3 +146,31 @@ add_test(NAME fix:restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:lmp> ${INPUTS}
                  ${CMAKE_CURRENT_BINARY_DIR}/restart)
 set_tests_properties(fix:restart PROPERTIES PASS_REGULAR_EXPRESSION "restart: max difference .* \\(PASS\\)")
+
+# ---- fix lubricate/split: bad input, overlaps, sweep count at its maximum -----------
+function(sdpd_lub_test name lubargs regex)
+  add_test(NAME error:lub-${name}
+           COMMAND lmp -log none -echo none -in ${INPUTS}/in.disks-base -var INPUTS ${INPUTS}
+                   -var lubargs "${lubargs}" ${ARGN})
+  set_tests_properties(error:lub-${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+sdpd_lub_test(norigid "nosuch" "ERROR: Fix lubricate/split: rigid fix ID nosuch does not exist")
+sdpd_lub_test(notrigid "nve" "ERROR: Fix lubricate/split: fix nve is nve, not rigid/noslip-boundary")
+sdpd_lub_test(sc "solids sc 1.5" "ERROR: Fix lubricate/split: sc 1.5 is beyond the pair cutoff 0.9")
+sdpd_lub_test(sweeps "solids sweeps 3 8"
+  "ERROR: Fix lubricate/split: initial sweep count must be a power of 2, got 3")
+sdpd_lub_test(sweeps-order "solids sweeps 8 4"
+  "ERROR: Fix lubricate/split: maximum sweep count 4 is below the initial one 8")
+sdpd_lub_test(keyword "solids foo 1" "ERROR: Fix lubricate/split: unknown keyword foo")
+sdpd_lub_test(repulsion "solids repulsion -1 auto"
+  "ERROR: Fix lubricate/split: repulsion F0 must be >= 0, got -1")
+sdpd_lub_test(overlap "solids" "ERROR: Fix lubricate/split: solids 1 and 2 overlap \\(gap -0.09[0-9]*\\) at step 2"
+  -var overlap yes)
+sdpd_lub_test(max-sweeps "solids sweeps 2 2 tol 1e-9"
+  "WARNING: Fix lubricate/split: 2 sweeps did not reach tol 1e-09 at step 1" -var vapproach 1.0)
+
+# ---- fix lubricate/split: restart continues exactly (adaptive sweep state included)
+add_test(NAME fix:lub-restart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:lmp> ${INPUTS}
+                 ${CMAKE_CURRENT_BINARY_DIR}/lub-restart in.lub-restart)
+set_tests_properties(fix:lub-restart PROPERTIES PASS_REGULAR_EXPRESSION "restart: max difference .* \\(PASS\\)")
