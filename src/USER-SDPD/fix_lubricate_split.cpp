@@ -26,6 +26,7 @@
 #include "force.h"
 #include "modify.h"
 #include "pair.h"
+#include "platform.h"
 #include "respa.h"
 #include "update.h"
 
@@ -45,7 +46,7 @@ const char cite_split[] =
     " particle suspensions},\n"
     " journal = {Comput.\\ Phys.\\ Commun.}, year = 2014, volume = 185, pages = {53--62}\n}\n\n";
 const char *const STYLE = "lubricate/split";
-enum { NVECTOR = 7 };
+enum { NVECTOR = 8 };
 
 int exponent_of(LAMMPS *lmp, const char *word, const char *what)
 {
@@ -67,7 +68,7 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
     rep_length(-1.0), rep_cut_factor(5.0), tol(1e-3), exp_first(1), exp_max(12),
     explicit_substeps(0), eta_used(0.0), sc_used(0.0), tau_inv(0.0), rep_cut(0.0), radius_max(0.0), sweep_exp(1), steps(0), sweeps_total(0),
     steps_at_max(0), last_sweeps(0), n_lubricated(0), n_repelling(0), last_residual(0.0),
-    min_gap(0.0), warned_max(false)
+    min_gap(0.0), stage_time(0.0), warned_max(false)
 {
   if (lmp->citeme) lmp->citeme->add(cite_split);
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix lubricate/split", error);
@@ -228,6 +229,7 @@ void FixLubricateSplit::init()
   j_fine = j_coarse = j_trial = v_start;
   prescribed_force.assign(3 * nbody, 0.0);
   steps = sweeps_total = steps_at_max = 0;
+  stage_time = 0.0;
   warned_max = false;
 }
 
@@ -335,6 +337,13 @@ void FixLubricateSplit::find_pairs(double range, bool lubrication)
 ------------------------------------------------------------------------- */
 
 void FixLubricateSplit::velocity_stage()
+{
+  const double t0 = platform::walltime();
+  velocity_stage_work();
+  stage_time += platform::walltime() - t0;
+}
+
+void FixLubricateSplit::velocity_stage_work()
 {
   steps++;
   std::fill(prescribed_force.begin(), prescribed_force.end(), 0.0);
@@ -477,6 +486,13 @@ double FixLubricateSplit::relative_change(const std::vector<double> &fine,
 
 void FixLubricateSplit::body_forces()
 {
+  const double t0 = platform::walltime();
+  body_forces_work();
+  stage_time += platform::walltime() - t0;
+}
+
+void FixLubricateSplit::body_forces_work()
+{
   find_pairs(MAX(sc_used, rep_cut), false);
   double **fcm = rigid->body_force();
   n_repelling = 0;
@@ -513,8 +529,10 @@ double FixLubricateSplit::compute_vector(int i)
       return n_repelling;
     case 5:
       return min_gap;
-    default:
+    case 6:
       return (double) steps_at_max;
+    default:
+      return stage_time;
   }
 }
 

@@ -78,8 +78,11 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   bigint steps, sweeps_total, steps_at_max;
   int last_sweeps, n_lubricated, n_repelling;
   double last_residual, min_gap;
+  double stage_time;    // wall time in this fix during the run
   bool warned_max;
 
+  void velocity_stage_work();
+  void body_forces_work();
   void find_pairs(double range, bool lubrication);
   void solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j);
   void solve_explicit(int nsub, std::vector<double> &v, std::vector<double> &j);

@@ -1,0 +1,134 @@
+"""Benchmarks of fix lubricate/split.
+
+scaling: cost of the lubrication/repulsion stage against the number of solids
+    (10^2 ... 10^4 disks on shifted rows at phi = 0.65, every disk with ~6
+    lubricated neighbours, random body velocities, no fluid: only the stage's
+    own wall time, output 8 of the fix, is used).
+dense: the M2 suspension at phi = 0.589 (48 disks, 16 x 16, walls, Couette):
+    share of the step spent in the stage; splitting at the fluid time step
+    against fully explicit integration (lubricate/split explicit 1) at time step
+    dt/N, N the smallest stable count found by doubling, for the same physical
+    time; and in-step explicit sub-stepping of the lubrication alone.
+"""
+import math
+import os
+import re
+import subprocess
+
+from .lammps import TOP, run
+
+BUILDER = os.path.join(TOP, "tools", "build_suspension")
+CONFINED = os.path.join(TOP, "examples", "validation", "confined_viscosity", "in.confined")
+
+SCALING = """units lj
+dimension 2
+atom_style bond
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+neighbor 0.1 bin
+neigh_modify delay 0 every 1 check yes
+read_data {data}
+group fluid type 1
+group boundary type 2
+delete_atoms group fluid
+velocity boundary create 0.02 4711 loop geom
+pair_style sdpd/quintic 0.0 1.0 4711 beta_max 10
+pair_coeff * * 1.0 10.0 0.9
+fix solids boundary rigid/noslip-boundary molecule shape disk radius 1.0
+fix lub boundary lubricate/split solids repulsion 0.01 auto
+fix 2d all enforce2d
+timestep 0.001
+thermo_style custom step f_lub[1] f_lub[4] f_lub[8]
+thermo 0
+run 10
+run {steps}
+"""
+
+
+def loop_seconds(log):
+    return float(re.findall(r"Loop time of ([0-9.eE+-]+) on", log)[-1])
+
+
+def last_thermo(log, column):
+    lines = log.splitlines()
+    k = max(i for i, l in enumerate(lines) if l.split()[:1] == ["Step"])
+    cols = lines[k].split()
+    rows = [l.split() for l in lines[k + 1:] if l.split() and l.split()[0].isdigit()]
+    return float(rows[-1][cols.index(column)])
+
+
+def scaling(work, count, steps=50):
+    wd = os.path.join(work, "lub-scaling", str(count))
+    os.makedirs(wd, exist_ok=True)
+    data = os.path.join(wd, "data.bench")
+    side = math.sqrt(count * math.pi / 0.65)
+    side = 0.3 * math.ceil(side / 0.3)
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", f"{side:.6f}", f"{side:.6f}",
+                    "--dx", "0.3", "--rc", "0.9", "--radius", "1", "--count", str(count),
+                    "--lattice", "hex", "-o", data], check=True, capture_output=True)
+    script = os.path.join(wd, "in.bench")
+    with open(script, "w") as f:
+        f.write(SCALING.format(data=data, steps=steps))
+    log = run(script, wd)
+    stage = last_thermo(log, "f_lub[8]")
+    return dict(count=count, steps=steps, stage=stage, pairs=last_thermo(log, "f_lub[4]"),
+                sweeps=last_thermo(log, "f_lub[1]"), us_body_step=stage / (steps * count) * 1e6)
+
+
+def dense_data(work):
+    os.makedirs(work, exist_ok=True)
+    data = os.path.join(work, "data.phi589")
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", "16", "16", "--dx", "0.2",
+                    "--rc", "0.9", "--radius", "1", "--count", "48", "--lattice", "hex", "--walls",
+                    "--gap", "0.1", "-o", data], check=True, capture_output=True)
+    return data
+
+
+def dense_run(work, data, tag, strain, **variables):
+    """One run of the M2 input; returns (loop seconds, stage seconds, log) or None if it failed."""
+    wd = os.path.join(work, tag)
+    try:
+        log = run(CONFINED, wd, dict(data=data, nstrain=strain, skip=0.0, **variables))
+    except RuntimeError:
+        return None
+    return loop_seconds(log), last_thermo(log, "f_lub[8]"), log
+
+
+def smallest_stable(work, data, strain, tag, make_vars, limit):
+    """Double N from 1 until the run completes (no overlap, no lost atoms, finite stress)."""
+    n = 1
+    while n <= limit:
+        r = dense_run(work, data, f"{tag}{n}", strain, init="keep", **make_vars(n))
+        if r is not None:
+            return n, r
+        n *= 2
+    return None, None
+
+
+def dense(work, out, name, strain=0.05):
+    data0 = dense_data(work)
+    pre = os.path.join(work, "data.presheared")
+    if dense_run(work, data0, "preshear", 1.0, save=pre) is None:
+        raise RuntimeError("the pre-shear run with splitting failed")
+    split = dense_run(work, pre, "split", strain, init="keep")
+    if split is None:
+        raise RuntimeError("the splitting run failed")
+    loop, stage, log = split
+    steps = int(re.findall(r"for (\d+) steps", log)[-1])
+    out(f"BENCH {name} splitting np1 wall time for {strain} strain: {loop:.2f} s ({steps} steps)")
+    out(f"BENCH {name} splitting mean sweeps per step: {last_thermo(log, 'f_lub[1]'):.3g} count")
+    out(f"RATIO {name} lubrication stage share of the step: {100 * stage / loop:.1f} %")
+    n, r = smallest_stable(work, pre, strain, "explicit-dt",
+                           lambda n: dict(mode="explicit", nsub=1, dtdiv=n), 128)
+    if n is None:
+        out(f"RATIO {name} fully explicit (dt/N) unstable up to N = 128: speed-up of splitting > "
+            f"{128 * steps * loop / steps / loop:.0f} (estimated from the step cost)")
+    else:
+        out(f"BENCH {name} fully explicit smallest stable N (time step dt/N): {n} count")
+        out(f"RATIO {name} speed-up of splitting over fully explicit at dt/{n}: {r[0] / loop:.2f}")
+    n, r = smallest_stable(work, pre, strain, "explicit-sub",
+                           lambda n: dict(mode="explicit", nsub=n), 65536)
+    if n is not None:
+        out(f"BENCH {name} in-step explicit sub-stepping smallest stable count: {n} count")
+        out(f"RATIO {name} speed-up of splitting over in-step sub-stepping at {n}: {r[0] / loop:.2f}")
