@@ -27,4 +27,11 @@ expect_error "above the random-placement packing limit" --box 8 8 --dx 0.1 --rc 
 expect_error "gap must be >= 0" --box 8 8 --dx 0.1 --rc 0.45 --count 2 --gap -0.1
 expect_error "must be smaller than the radius" --box 8 8 --dx 0.1 --rc 1.2 --count 2
 expect_error "not a multiple of dx" --box 8.05 8 --dx 0.1 --rc 0.45 --count 2
+expect_error "closer than the gap" --box 8 8 --dx 0.1 --rc 0.45 --at 2 4 --at 3.5 4
+expect_error "above the lattice packing limit" --box 8 8 --dx 0.1 --rc 0.45 --count 19 --lattice hex
+# shifted rows: the densest request that fits keeps every gap >= the one asked for
+"$b" --dim 2 --box 16 16 --dx 0.2 --rc 0.9 --radius 1 --count 56 --lattice hex --walls --gap 0.1 \
+  -o data.hex > /dev/null || { echo "FAIL: hex lattice at phi = 0.687"; exit 1; }
+"$b" --dim 2 --box 22.2 22.2 --dx 0.3 --rc 0.9 --radius 1 --count 100 --lattice hex \
+  -o data.hexp > /dev/null || { echo "FAIL: periodic hex lattice"; exit 1; }
 echo "build_suspension: OK"

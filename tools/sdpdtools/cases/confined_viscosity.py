@@ -120,14 +120,16 @@ def full(work, v):
     for n in counts:
         # 68.7 %: long enough for 1e5 steps
         strain = 7.1 if n == 56 else nstrain
-        implicit[n] = viscosity_run(work, n, "implicit", strain, skip)
+        implicit[n] = viscosity_run(work, n, "implicit", strain, skip, nprocs=2)
         report(v, NAME, implicit[n])
     long = implicit[56]
     v.check_abs(NAME, max(0.0, 1e5 - long["steps"]), 0.0,
                 what=f"phi = 0.687 with splitting: steps short of 1e5 (ran {long['steps']} stably)")
     explicit = {}
-    for n, nsub in ((24, 32), (40, 64), (48, 128)):
-        explicit[n] = viscosity_run(work, n, "explicit", nstrain, skip, nsub=nsub)
+    # in-step sub-stepping of the lubrication alone (the fluid step is unchanged), with
+    # counts well above c dt/(2 mu) at the smallest gaps these runs reach
+    for n, nsub in ((24, 2048), (40, 2048), (48, 4096)):
+        explicit[n] = viscosity_run(work, n, "explicit", nstrain, skip, nsub=nsub, nprocs=2)
         report(v, NAME, explicit[n])
         agree(v, NAME, implicit[n], explicit[n])
 
