@@ -174,3 +174,9 @@ add_test(NAME fix:lub-restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:lmp> ${INPUTS}
                  ${CMAKE_CURRENT_BINARY_DIR}/lub-restart in.lub-restart)
 set_tests_properties(fix:lub-restart PROPERTIES PASS_REGULAR_EXPRESSION "restart: max difference .* \\(PASS\\)")
+
+# ---- compute hydrocluster: hand-made configurations with known clusters (1 and 4 ranks)
+add_test(NAME compute:hydrocluster
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrocluster.py ${SDPD_DIR}
+                 $<TARGET_FILE:lmp> ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/hydrocluster)
+set_tests_properties(compute:hydrocluster PROPERTIES PASS_REGULAR_EXPRESSION "check_hydrocluster: OK")

@@ -16,6 +16,7 @@
 
 #include "fix_lubricate_split.h"
 
+#include "sdpd_body_pairs.h"
 #include "sdpd_lubrication.h"
 
 #include "atom.h"
@@ -270,66 +271,19 @@ void FixLubricateSplit::find_pairs(double range, bool lubrication)
       rigid->wall_plane(w, n, off);
       double gap = -rigid->radius_of(a);
       for (int d = 0; d < 3; d++) gap += (x[a][d] - x[w][d] - off[d]) * n[d];
-      if (gap < range || gap <= 0.0) add_pair(a, w, n, gap);
+      if (gap < range) add_pair(a, w, n, gap);
     }
 
-  // solid-solid: cell list of the centres, cells at least as large as the reach
-  const double reach = 2.0 * radius_max + range;
-  int ncell[3] = {1, 1, 1};
-  double cell_len[3] = {1.0, 1.0, 1.0};
-  for (int d = 0; d < dim; d++) {
-    int n = (int) (domain->prd[d] / reach);
-    // periodic: fewer than 3 cells would visit a neighbour cell twice
-    if (n < 3) n = 1;
-    ncell[d] = MAX(n, 1);
-    cell_len[d] = domain->prd[d] / ncell[d];
+  // solid-solid: cell list of the centres (sdpd_body_pairs.h)
+  SDPD::PeriodicBox box;
+  box.dim = dim;
+  for (int d = 0; d < 3; d++) {
+    box.lo[d] = domain->boxlo[d];
+    box.len[d] = domain->prd[d];
+    box.periodic[d] = domain->periodicity[d] != 0;
   }
-  const int ncells = ncell[0] * ncell[1] * ncell[2];
-  std::vector<int> head(ncells, -1), next(nbody, -1), cell_of(nbody, 0), coords(3 * nbody, 0);
-  // insert in reverse so each cell lists its bodies in increasing index
-  for (int k = (int) spheres.size() - 1; k >= 0; k--) {
-    const int ib = spheres[k];
-    int c[3];
-    for (int d = 0; d < 3; d++) {
-      double t = (x[ib][d] - domain->boxlo[d]) / cell_len[d];
-      int ic = (int) std::floor(t);
-      if (domain->periodicity[d]) ic = ((ic % ncell[d]) + ncell[d]) % ncell[d];
-      c[d] = MAX(0, MIN(ncell[d] - 1, ic));
-      coords[3 * ib + d] = c[d];
-    }
-    cell_of[ib] = (c[2] * ncell[1] + c[1]) * ncell[0] + c[0];
-    next[ib] = head[cell_of[ib]];
-    head[cell_of[ib]] = ib;
-  }
-  const int span[3] = {ncell[0] > 1 ? 1 : 0, ncell[1] > 1 ? 1 : 0, ncell[2] > 1 ? 1 : 0};
-  for (int a : spheres) {
-    for (int oz = -span[2]; oz <= span[2]; oz++)
-      for (int oy = -span[1]; oy <= span[1]; oy++)
-        for (int ox = -span[0]; ox <= span[0]; ox++) {
-          const int off[3] = {ox, oy, oz};
-          int c[3];
-          bool inside = true;
-          for (int d = 0; d < 3; d++) {
-            c[d] = coords[3 * a + d] + off[d];
-            if (c[d] < 0 || c[d] >= ncell[d]) {
-              if (!domain->periodicity[d]) inside = false;
-              c[d] = (c[d] + ncell[d]) % ncell[d];
-            }
-          }
-          if (!inside) continue;
-          for (int b = head[(c[2] * ncell[1] + c[1]) * ncell[0] + c[0]]; b >= 0; b = next[b]) {
-            if (b <= a) continue;
-            double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
-            domain->minimum_image(del);
-            const double r = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
-            const double gap = r - rigid->radius_of(a) - rigid->radius_of(b);
-            if (gap < range || gap <= 0.0) {
-              const double e[3] = {del[0] / r, del[1] / r, del[2] / r};
-              add_pair(a, b, e, gap);
-            }
-          }
-        }
-  }
+  SDPD::for_each_near_pair(box, spheres, x, rigid->body_radii(), range,
+                           [&](int a, int b, const double *e, double gap) { add_pair(a, b, e, gap); });
 }
 
 /* ----------------------------------------------------------------------

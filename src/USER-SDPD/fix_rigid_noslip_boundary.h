@@ -67,6 +67,7 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   const double *body_mass() const { return masstotal; }
   double **body_force_flags() { return fflag; }
   double radius_of(int ib) const { return body_radius[ib]; }
+  const double *body_radii() const { return body_radius.data(); }
   bool is_plane_wall(int ib) const { return is_wall[ib] != 0; }
   void wall_plane(int ib, double n[3], double off[3]) const;
   tagint body_id(int ib) const { return body2mol ? body2mol[ib] : ib + 1; }

@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "compute_hydrocluster.h"
 #include "fix_lubricate_split.h"
 #include "fix_rigid_noslip_boundary.h"
 #include "pair_sdpd_quintic.h"
@@ -25,6 +26,11 @@ static Fix *noslip_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *lubricate_split_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixLubricateSplit(lmp, argc, argv);
+}
+
+static Compute *hydrocluster_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeHydrocluster(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -50,5 +56,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "lubricate/split";
   plugin.info = "USER-SDPD implicit pairwise lubrication and repulsion between solids";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &lubricate_split_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "hydrocluster";
+  plugin.info = "USER-SDPD hydrocluster statistics of the solids";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &hydrocluster_creator;
   (*register_plugin)(&plugin, lmp);
 }

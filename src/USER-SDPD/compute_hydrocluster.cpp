@@ -1,0 +1,251 @@
+/* ----------------------------------------------------------------------
+   USER-SDPD package for LAMMPS
+
+   compute hydrocluster (Bian, Litvinov, Ellero, Wagner, J. Non-Newtonian
+   Fluid Mech. 213, 39, 2014): two solids belong to the same cluster when
+   their surface gap is below a threshold (default 0.05 times their mean
+   radius), transitively, periodic images included. fix rigid replicates the
+   body data on every rank, so every rank finds the same clusters (union-find
+   over the pairs of a cell list, linear in the number of solids).
+------------------------------------------------------------------------- */
+
+#include "compute_hydrocluster.h"
+
+#include "fix_rigid_noslip_boundary.h"
+#include "sdpd_body_pairs.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+namespace {
+const char *const STYLE = "hydrocluster";
+enum { NVECTOR = 6 };
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   compute ID group hydrocluster rigid-ID [gap f | distance d]
+------------------------------------------------------------------------- */
+
+ComputeHydrocluster::ComputeHydrocluster(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), rigid(nullptr), gap_factor(0.05), gap_absolute(0.0), last_step(-1),
+    nmax_atom(0), cluster_atom(nullptr)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "compute hydrocluster", error);
+  rigid_id = arg[3];
+  for (int iarg = 4; iarg < narg; iarg += 2) {
+    const std::string kw = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute hydrocluster " + kw, error);
+    if (kw == "gap") {
+      gap_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (gap_factor <= 0.0)
+        error->all(FLERR, "Compute {}: gap must be > 0, got {}", STYLE, arg[iarg + 1]);
+      gap_absolute = 0.0;
+    } else if (kw == "distance") {
+      gap_absolute = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (gap_absolute <= 0.0)
+        error->all(FLERR, "Compute {}: distance must be > 0, got {}", STYLE, arg[iarg + 1]);
+    } else {
+      error->all(FLERR, "Compute {}: unknown keyword {}", STYLE, kw);
+    }
+  }
+
+  find_members();    // the solids, so the array size is known to thermo and fix ave/time
+
+  vector_flag = 1;
+  size_vector = NVECTOR;
+  extvector = 0;
+  array_flag = 1;
+  size_array_rows = (int) solids.size();
+  size_array_cols = 2;
+  extarray = 0;
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+  memory->create(vector, NVECTOR, "hydrocluster:vector");
+  memory->create(array, MAX(1, (int) solids.size()), 2, "hydrocluster:array");
+}
+
+ComputeHydrocluster::~ComputeHydrocluster()
+{
+  memory->destroy(vector);
+  memory->destroy(array);
+  memory->destroy(cluster_atom);
+}
+
+void ComputeHydrocluster::find_members()
+{
+  auto *fix = modify->get_fix_by_id(rigid_id);
+  if (!fix) error->all(FLERR, "Compute {}: rigid fix ID {} does not exist", STYLE, rigid_id);
+  rigid = dynamic_cast<FixRigidNoslipBoundary *>(fix);
+  if (!rigid)
+    error->all(FLERR, "Compute {}: fix {} is {}, not rigid/noslip-boundary", STYLE, rigid_id,
+               fix->style);
+
+  // solids and walls with atoms in the group
+  const int nbody = rigid->body_count();
+  const int *body = rigid->atom_body();
+  std::vector<int> local(nbody, 0), member(nbody, 0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (body[i] >= 0 && (atom->mask[i] & groupbit)) local[body[i]] = 1;
+  MPI_Allreduce(local.data(), member.data(), nbody, MPI_INT, MPI_MAX, world);
+  const size_t nsolid_before = solids.size();
+  const bool first = label.empty();
+  solids.clear();
+  walls.clear();
+  for (int ib = 0; ib < nbody; ib++) {
+    if (!member[ib]) continue;
+    (rigid->is_plane_wall(ib) ? walls : solids).push_back(ib);
+  }
+  if (!first && solids.size() != nsolid_before)
+    error->all(FLERR, "Compute {}: the number of solids changed from {} to {}", STYLE,
+               nsolid_before, solids.size());
+  label.assign(nbody, 0);
+  distribution.assign(solids.size() + 1, 0.0);
+}
+
+void ComputeHydrocluster::init()
+{
+  find_members();
+  double rmax = 0.0;
+  for (int ib : solids) rmax = MAX(rmax, rigid->radius_of(ib));
+  const double reach = 2.0 * rmax + (gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax);
+  for (int d = 0; d < domain->dimension; d++)
+    if (domain->periodicity[d] && reach >= 0.5 * domain->prd[d])
+      error->all(FLERR, "Compute {}: two radii plus the threshold ({}) exceed half the periodic box "
+                 "length {} in dimension {}", STYLE, reach, domain->prd[d], d + 1);
+  last_step = -1;
+}
+
+double ComputeHydrocluster::threshold(int a, int b) const
+{
+  if (gap_absolute > 0.0) return gap_absolute;
+  const double rb = b >= 0 ? rigid->radius_of(b) : rigid->radius_of(a);
+  return gap_factor * 0.5 * (rigid->radius_of(a) + rb);
+}
+
+/* ----------------------------------------------------------------------
+   clusters of the current body positions (once per step)
+------------------------------------------------------------------------- */
+
+void ComputeHydrocluster::cluster()
+{
+  if (last_step == update->ntimestep) return;
+  last_step = update->ntimestep;
+  const int nsolid = (int) solids.size();
+  double **x = rigid->body_center();
+  const double *radius = rigid->body_radii();
+
+  std::vector<int> index(rigid->body_count(), -1);    // body -> position in solids
+  for (int k = 0; k < nsolid; k++) index[solids[k]] = k;
+
+  SDPD::PeriodicBox box;
+  box.dim = domain->dimension;
+  double rmax = 0.0;
+  for (int ib : solids) rmax = MAX(rmax, radius[ib]);
+  for (int d = 0; d < 3; d++) {
+    box.lo[d] = domain->boxlo[d];
+    box.len[d] = domain->prd[d];
+    box.periodic[d] = domain->periodicity[d] != 0;
+  }
+  SDPD::DisjointSets sets(nsolid);
+  const double range = gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax;
+  SDPD::for_each_near_pair(box, solids, x, radius, range, [&](int a, int b, const double *, double gap) {
+    if (gap < threshold(a, b)) sets.unite(index[a], index[b]);
+  });
+
+  // wall contacts: a bit per wall index (up to 32 walls) on each cluster root
+  std::vector<unsigned> touches(nsolid, 0u);
+  for (size_t kw = 0; kw < walls.size() && kw < 32; kw++) {
+    double n[3], off[3];
+    const int w = walls[kw];
+    rigid->wall_plane(w, n, off);
+    for (int k = 0; k < nsolid; k++) {
+      const int a = solids[k];
+      double gap = -radius[a];
+      for (int d = 0; d < 3; d++) gap += (x[a][d] - x[w][d] - off[d]) * n[d];
+      if (gap < threshold(a, -1)) touches[sets.find(k)] |= 1u << kw;
+    }
+  }
+
+  // labels: the smallest body ID of each cluster; sizes and statistics
+  std::vector<tagint> smallest(nsolid, 0);
+  for (int k = 0; k < nsolid; k++) {
+    const int root = sets.find(k);
+    const tagint id = rigid->body_id(solids[k]);
+    if (smallest[root] == 0 || id < smallest[root]) smallest[root] = id;
+  }
+  std::fill(distribution.begin(), distribution.end(), 0.0);
+  std::fill(label.begin(), label.end(), 0);
+  int nclusters = 0, largest = 0, nroots = 0, in_clusters = 0;
+  double sum_sq = 0.0;
+  bool spanning = false;
+  for (int k = 0; k < nsolid; k++) {
+    const int root = sets.find(k);
+    label[solids[k]] = (int) smallest[root];
+    if (root != k) continue;
+    const int size = sets.size[root];
+    nroots++;
+    distribution[size] += size;
+    sum_sq += (double) size * size;
+    largest = MAX(largest, size);
+    if (size >= 2) {
+      nclusters++;
+      in_clusters += size;
+    }
+    // touching two different walls
+    if (touches[root] & (touches[root] - 1u)) spanning = true;
+  }
+  for (auto &p : distribution) p /= MAX(nsolid, 1);
+
+  vector[0] = nclusters;
+  vector[1] = largest;
+  vector[2] = nroots ? (double) nsolid / nroots : 0.0;
+  vector[3] = nsolid ? sum_sq / nsolid : 0.0;
+  vector[4] = spanning ? 1.0 : 0.0;
+  vector[5] = nsolid ? (double) in_clusters / nsolid : 0.0;
+  for (int n = 1; n <= nsolid; n++) {
+    array[n - 1][0] = n;
+    array[n - 1][1] = distribution[n];
+  }
+}
+
+void ComputeHydrocluster::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  cluster();
+}
+
+void ComputeHydrocluster::compute_array()
+{
+  invoked_array = update->ntimestep;
+  cluster();
+}
+
+void ComputeHydrocluster::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  cluster();
+  if (atom->nmax > nmax_atom) {
+    nmax_atom = atom->nmax;
+    memory->destroy(cluster_atom);
+    memory->create(cluster_atom, nmax_atom, "hydrocluster:cluster_atom");
+    vector_atom = cluster_atom;
+  }
+  const int *body = rigid->atom_body();
+  for (int i = 0; i < atom->nlocal; i++)
+    cluster_atom[i] = (body[i] >= 0 && (atom->mask[i] & groupbit)) ? label[body[i]] : 0.0;
+}
+
+double ComputeHydrocluster::memory_usage()
+{
+  return (double) nmax_atom * sizeof(double) +
+      (double) (label.size() * sizeof(int) + 3 * distribution.size() * sizeof(double));
+}

@@ -1,0 +1,56 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SDPD package for LAMMPS
+   compute hydrocluster: clusters of solids (of a fix rigid/noslip-boundary)
+   whose surface gaps are below a threshold, periodic images included:
+   statistics, the size distribution p(N), wall-to-wall spanning, and a
+   cluster ID for every atom of a solid.
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(hydrocluster,ComputeHydrocluster);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_HYDROCLUSTER_H
+#define LMP_COMPUTE_HYDROCLUSTER_H
+
+#include "compute.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ComputeHydrocluster : public Compute {
+ public:
+  ComputeHydrocluster(class LAMMPS *, int, char **);
+  ~ComputeHydrocluster() override;
+  void init() override;
+  void compute_vector() override;
+  void compute_array() override;
+  void compute_peratom() override;
+  double memory_usage() override;
+
+ private:
+  std::string rigid_id;
+  class FixRigidNoslipBoundary *rigid;
+  double gap_factor;       // threshold = gap_factor (a_i + a_j)/2, or
+  double gap_absolute;     // > 0: this threshold for every pair
+  bigint last_step;        // step of the last clustering
+
+  std::vector<int> solids, walls;       // body indices taking part
+  std::vector<int> label;               // per body: cluster ID (smallest body ID), 0 if none
+  std::vector<double> distribution;     // p(N) for N = 1 .. nsolid
+  int nmax_atom;
+  double *cluster_atom;
+
+  void find_members();
+  void cluster();
+  double threshold(int a, int b) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
