@@ -15,6 +15,7 @@
 #include "sdpd_body_pairs.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
@@ -27,6 +28,12 @@
 using namespace LAMMPS_NS;
 
 namespace {
+const char cite_hydrocluster[] =
+    "compute hydrocluster command: doi:10.1016/j.jnnfm.2014.09.003\n\n"
+    "@Article{Bian2014b,\n"
+    " author = {X. Bian and S. Litvinov and M. Ellero and N. J. Wagner},\n"
+    " title = {Hydrodynamic shear thickening of particulate suspension under confinement},\n"
+    " journal = {J.\\ Non-Newtonian Fluid Mech.}, year = 2014, volume = 213, pages = {39--49}\n}\n\n";
 const char *const STYLE = "hydrocluster";
 enum { NVECTOR = 6 };
 }    // namespace
@@ -39,6 +46,7 @@ ComputeHydrocluster::ComputeHydrocluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), rigid(nullptr), gap_factor(0.05), gap_absolute(0.0), last_step(-1),
     nmax_atom(0), cluster_atom(nullptr)
 {
+  if (lmp->citeme) lmp->citeme->add(cite_hydrocluster);
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute hydrocluster", error);
   rigid_id = arg[3];
   for (int iarg = 4; iarg < narg; iarg += 2) {

@@ -1,0 +1,79 @@
+// The cell-list pair search and union-find of sdpd_body_pairs.h against brute force.
+#include "sdpd_body_pairs.h"
+
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <tuple>
+
+namespace {
+using PairSet = std::set<std::tuple<int, int>>;
+
+PairSet brute_force(const SDPD::PeriodicBox &box, const std::vector<int> &solids,
+                    const std::vector<double *> &x, const std::vector<double> &r, double range)
+{
+  PairSet out;
+  for (size_t i = 0; i < solids.size(); i++)
+    for (size_t j = i + 1; j < solids.size(); j++) {
+      const int a = solids[i], b = solids[j];
+      double d[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+      box.minimum_image(d);
+      if (std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - r[a] - r[b] < range)
+        out.insert({std::min(a, b), std::max(a, b)});
+    }
+  return out;
+}
+}    // namespace
+
+// random polydisperse solids in boxes from 1 to many cells per side, periodic or
+// not, 2D and 3D: the cell list finds exactly the brute-force pairs, once each
+TEST(BodyPairs, CellListMatchesBruteForce)
+{
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int dim : {2, 3})
+    for (double side : {5.0, 9.0, 23.0})
+      for (bool periodic : {true, false}) {
+        SDPD::PeriodicBox box{{-1.0, 2.0, 0.0}, {side, side * 1.1, dim == 3 ? side : 1.0},
+                              {periodic, true, periodic}, dim};
+        const int n = dim == 2 ? (int) (0.3 * side * side) : (int) (0.1 * side * side * side);
+        std::vector<double> storage(3 * n), r(n);
+        std::vector<double *> x(n);
+        std::vector<int> solids;
+        for (int i = 0; i < n; i++) {
+          x[i] = &storage[3 * i];
+          for (int d = 0; d < 3; d++) x[i][d] = box.lo[d] + (d < dim ? u(rng) * box.len[d] : 0.0);
+          r[i] = 0.3 + 0.4 * u(rng);
+          if (i % 7 != 3) solids.push_back(i);    // not every body takes part
+        }
+        const double range = 0.5;
+        PairSet found;
+        int visits = 0;
+        SDPD::for_each_near_pair(box, solids, x.data(), r.data(), range,
+                                 [&](int a, int b, const double *e, double gap) {
+                                   visits++;
+                                   found.insert({std::min(a, b), std::max(a, b)});
+                                   EXPECT_NEAR(e[0] * e[0] + e[1] * e[1] + e[2] * e[2], 1.0, 1e-12);
+                                   EXPECT_LT(gap, range);
+                                 });
+        const PairSet expect = brute_force(box, solids, x, r, range);
+        EXPECT_EQ(found, expect) << dim << "D side " << side << " periodic " << periodic;
+        EXPECT_EQ(visits, (int) expect.size());
+      }
+}
+
+TEST(BodyPairs, DisjointSets)
+{
+  SDPD::DisjointSets s(7);
+  s.unite(0, 1);
+  s.unite(2, 3);
+  s.unite(1, 3);
+  s.unite(5, 6);
+  EXPECT_EQ(s.find(0), s.find(2));
+  EXPECT_NE(s.find(0), s.find(4));
+  EXPECT_EQ(s.size[s.find(3)], 4);
+  EXPECT_EQ(s.size[s.find(6)], 2);
+  EXPECT_EQ(s.size[s.find(4)], 1);
+}
