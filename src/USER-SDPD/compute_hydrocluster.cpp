@@ -29,7 +29,7 @@ using namespace LAMMPS_NS;
 
 namespace {
 const char cite_hydrocluster[] =
-    "compute hydrocluster command: doi:10.1016/j.jnnfm.2014.09.003\n\n"
+    "compute hydrocluster command (Bian et al., J. Non-Newtonian Fluid Mech. 2014)\n\n"
     "@Article{Bian2014b,\n"
     " author = {X. Bian and S. Litvinov and M. Ellero and N. J. Wagner},\n"
     " title = {Hydrodynamic shear thickening of particulate suspension under confinement},\n"

@@ -40,7 +40,7 @@ using SDPD::SqueezeResistance;
 
 namespace {
 const char cite_split[] =
-    "fix lubricate/split command: doi:10.1016/j.cpc.2013.08.019\n\n"
+    "fix lubricate/split command (Bian and Ellero, Comput. Phys. Commun. 2014)\n\n"
     "@Article{Bian2014,\n"
     " author = {X. Bian and M. Ellero},\n"
     " title = {A splitting integration scheme for the {SPH} simulation of concentrated"
