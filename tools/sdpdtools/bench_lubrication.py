@@ -18,7 +18,7 @@ import subprocess
 from .lammps import TOP, run
 
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
-CONFINED = os.path.join(TOP, "examples", "validation", "confined_viscosity", "in.confined")
+CONFINED = os.path.join(TOP, "examples", "shear_thickening", "in.shear")
 
 SCALING = """units lj
 dimension 2

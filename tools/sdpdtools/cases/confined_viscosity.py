@@ -26,7 +26,7 @@ from ..lammps import TOP, run, read_fix_ave_time
 
 NAME = "confined_viscosity"
 SUMMARY = "M2: confined suspension viscosity, splitting vs explicit, stable at 68.7 %"
-SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.confined")
+SCRIPT = os.path.join(TOP, "examples", "shear_thickening", "in.shear")
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 ETA, GAMMADOT, LY = 8.46, 0.10575, 16.0
 
