@@ -22,7 +22,8 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, run, read_fix_ave_time
+from ..lammps import TOP, run
+from ..shear import block_mean, read_chunks, read_stress, shear_rate
 
 NAME = "confined_viscosity"
 SUMMARY = "M2: confined suspension viscosity, splitting vs explicit, stable at 68.7 %"
@@ -35,29 +36,6 @@ def krieger_dougherty(phi, phimax=math.pi / 4):
     return (1.0 - phi / phimax) ** (-2.0 * phimax)
 
 
-def read_profile(path):
-    """Last block of a fix ave/chunk file: (coord, count, vx) rows."""
-    rows, block = [], []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                continue
-            parts = line.split()
-            if len(parts) == 3:          # block header: step nchunks total
-                if block:
-                    rows = block
-                block = []
-            elif len(parts) == 4:
-                block.append([float(p) for p in parts[1:]])
-    return np.array(block or rows)
-
-
-def block_mean(values, nblock=5):
-    blocks = np.array_split(np.asarray(values), nblock)
-    means = np.array([b.mean() for b in blocks])
-    return float(means.mean()), float(means.std(ddof=1) / math.sqrt(nblock))
-
-
 def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1, lx=16.0):
     tag = f"n{count}_{mode}" + (f"{nsub}" if mode == "explicit" else "")
     wd = os.path.join(work, tag)
@@ -68,13 +46,12 @@ def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1,
                     "--walls", "--gap", "0.1", "-o", data], check=True, capture_output=True)
     log = run(SCRIPT, wd, dict(data=data, mode=mode, nsub=nsub, tol=tol, nstrain=nstrain, skip=skip,
                                Lx=lx), nprocs=nprocs)
-    rows = read_fix_ave_time(os.path.join(wd, "stress.dat"))
+    rows = read_stress(os.path.join(wd, "stress.dat"))
     keep = rows[:, 1] >= skip
     sigma, se = block_mean(rows[keep, 2])
-    prof = read_profile(os.path.join(wd, "profile.dat"))
+    prof = read_chunks(os.path.join(wd, "profile.dat"))
     y, vx = prof[:, 0], prof[:, 2]
-    central = (y > LY / 8) & (y < 7 * LY / 8)
-    slope = float(np.polyfit(y[central], vx[central], 1)[0])
+    slope = shear_rate(y, vx, LY)[0]
     phi = count * math.pi / (lx * LY)
     if not np.all(np.isfinite(rows[:, 2])):
         raise RuntimeError(f"{wd}: the wall stress is not finite (the run blew up)")

@@ -1,0 +1,121 @@
+"""Reading and analysing the outputs of examples/shear_thickening/in.shear:
+wall stress time series, fluid velocity profile, cluster size distribution and
+cluster snapshots. Every reader fails with a clear message on malformed input."""
+import math
+import os
+
+import numpy as np
+
+
+class BadInput(ValueError):
+    pass
+
+
+def _rows(path, ncols_min):
+    if not os.path.exists(path):
+        raise BadInput(f"{path}: no such file")
+    rows = []
+    with open(path) as f:
+        for k, line in enumerate(f, 1):
+            if line.startswith("#") or not line.strip():
+                continue
+            try:
+                vals = [float(x) for x in line.split()]
+            except ValueError:
+                raise BadInput(f"{path}:{k}: not numbers: {line.strip()[:60]}")
+            rows.append(vals)
+    if not rows:
+        raise BadInput(f"{path}: no data rows")
+    return rows
+
+
+def read_stress(path):
+    """stress.dat of in.shear: columns step strain sigma sweeps min_gap largest spanning
+    n_avg w_avg (the cluster columns may be absent in older files)."""
+    rows = [r for r in _rows(path, 3)]
+    width = min(len(r) for r in rows)
+    if width < 5:
+        raise BadInput(f"{path}: expected at least 5 columns (step strain sigma sweeps min_gap), got {width}")
+    return np.array([r[:width] for r in rows])
+
+
+def read_chunks(path):
+    """Last block of a fix ave/chunk file with one value: array of (coord, count, value)."""
+    blocks, block = [], None
+    for r in _rows(path, 3):
+        if len(r) == 3:
+            block = []
+            blocks.append(block)
+        elif len(r) == 4 and block is not None:
+            block.append(r[1:])
+        else:
+            raise BadInput(f"{path}: not a fix ave/chunk file with one value per chunk")
+    if not blocks or not blocks[-1]:
+        raise BadInput(f"{path}: no chunk block")
+    return np.array(blocks[-1])
+
+
+def read_vector_blocks(path):
+    """Blocks of a fix ave/time mode vector file: list of (step, array of rows)."""
+    out, current, left = [], None, 0
+    for r in _rows(path, 2):
+        if left == 0:
+            if len(r) != 2:
+                raise BadInput(f"{path}: expected a 'step rows' header line, got {r}")
+            current = (int(r[0]), [])
+            out.append(current)
+            left = int(r[1])
+        else:
+            current[1].append(r[1:])
+            left -= 1
+    if not out:
+        raise BadInput(f"{path}: no blocks")
+    return [(s, np.array(b)) for s, b in out]
+
+
+def block_mean(values, nblock=5):
+    """Mean and its standard error from nblock consecutive blocks."""
+    values = np.asarray(values, float)
+    if len(values) < nblock:
+        raise BadInput(f"only {len(values)} samples for {nblock} blocks: run longer")
+    means = np.array([b.mean() for b in np.array_split(values, nblock)])
+    return float(means.mean()), float(means.std(ddof=1) / math.sqrt(nblock))
+
+
+def shear_rate(y, vx, ly, fraction=0.75):
+    """Slope of vx(y) fitted over the central `fraction` of the channel."""
+    lo, hi = 0.5 * (1 - fraction) * ly, 0.5 * (1 + fraction) * ly
+    keep = (y > lo) & (y < hi)
+    if keep.sum() < 3:
+        raise BadInput("fewer than 3 profile layers in the fit window")
+    slope, offset = np.polyfit(y[keep], vx[keep], 1)
+    return float(slope), float(offset), (lo, hi)
+
+
+def viscosity(stress, profile, eta, ly, skip):
+    """Relative viscosity sigma/(eta gammadot_eff) with its standard error."""
+    keep = stress[:, 1] >= skip
+    if keep.sum() == 0:
+        raise BadInput(f"no stress samples after strain {skip}")
+    sigma, se = block_mean(stress[keep, 2])
+    slope, _, _ = shear_rate(profile[:, 0], profile[:, 2], ly)
+    return dict(sigma=sigma, sigma_se=se, shear_rate=slope, eta_r=sigma / (eta * slope),
+                eta_r_se=se / (eta * slope))
+
+
+def read_dump_last(path):
+    """Last snapshot of a dump custom file: dict column -> array, and the box."""
+    if not os.path.exists(path):
+        raise BadInput(f"{path}: no such file")
+    lines = open(path).read().splitlines()
+    starts = [k for k, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
+    if not starts:
+        raise BadInput(f"{path}: not a LAMMPS dump")
+    k = starts[-1]
+    n = int(lines[k + 3])
+    box = [[float(v) for v in lines[k + 5 + d].split()[:2]] for d in range(3)]
+    cols = lines[k + 8].split()[2:]
+    data = np.array([[float(v) for v in l.split()] for l in lines[k + 9:k + 9 + n]])
+    if data.shape != (n, len(cols)):
+        raise BadInput(f"{path}: truncated last snapshot")
+    return {c: data[:, i] for i, c in enumerate(cols)}, box, int(lines[k + 1])
