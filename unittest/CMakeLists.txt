@@ -181,3 +181,9 @@ add_test(NAME compute:hydrocluster
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrocluster.py ${SDPD_DIR}
                  $<TARGET_FILE:lmp> ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/hydrocluster)
 set_tests_properties(compute:hydrocluster PROPERTIES PASS_REGULAR_EXPRESSION "check_hydrocluster: OK")
+
+# ---- tools/shear_report and tools/shear_sweep on a tiny run; clear errors on bad input
+add_test(NAME tools:shear
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_shear_tools.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/shear-tools)
+set_tests_properties(tools:shear PROPERTIES PASS_REGULAR_EXPRESSION "shear tools: OK")
