@@ -187,3 +187,9 @@ add_test(NAME tools:shear
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_shear_tools.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
                  ${CMAKE_CURRENT_BINARY_DIR}/shear-tools)
 set_tests_properties(tools:shear PROPERTIES PASS_REGULAR_EXPRESSION "shear tools: OK")
+
+# ---- centre atoms (build_suspension --centers): no effect on the dynamics, on the body centres
+add_test(NAME fix:centers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_centers.sh ${SDPD_DIR} $<TARGET_FILE:lmp> ${INPUTS}
+                 ${CMAKE_CURRENT_BINARY_DIR}/centers)
+set_tests_properties(fix:centers PROPERTIES PASS_REGULAR_EXPRESSION "centers: .* \\(PASS\\)")
