@@ -59,6 +59,11 @@ find_package(LAPACK)
 if(LAPACK_FOUND)
   target_link_libraries(lammps PRIVATE ${LAPACK_LIBRARIES})
 endif()
+# compute hydrocluster's structure factor uses FFTW3 directly (Debian libfftw3-dev)
+find_path(SDPD_FFTW3_INCLUDE fftw3.h REQUIRED)
+find_library(SDPD_FFTW3_LIBRARY fftw3 REQUIRED)
+target_include_directories(lammps PRIVATE ${SDPD_FFTW3_INCLUDE})
+target_link_libraries(lammps PRIVATE ${SDPD_FFTW3_LIBRARY})
 
 # ---- plugin for other LAMMPS builds (plugin load sdpdplugin.so) -------------
 add_library(sdpdplugin MODULE ${SDPD_PACKAGE_DIR}/sdpdplugin.cpp ${SDPD_SOURCES})
@@ -66,7 +71,8 @@ target_include_directories(sdpdplugin PRIVATE ${SDPD_PACKAGE_DIR} ${LAMMPS_SOURC
                            ${LAMMPS_SOURCE_DIR}/src/RIGID)
 target_compile_definitions(sdpdplugin PRIVATE $<TARGET_PROPERTY:lammps,INTERFACE_COMPILE_DEFINITIONS>)
 find_package(MPI REQUIRED COMPONENTS CXX)
-target_link_libraries(sdpdplugin PRIVATE MPI::MPI_CXX)
+target_link_libraries(sdpdplugin PRIVATE MPI::MPI_CXX ${SDPD_FFTW3_LIBRARY})
+target_include_directories(sdpdplugin PRIVATE ${SDPD_FFTW3_INCLUDE})
 set_target_properties(sdpdplugin PROPERTIES PREFIX "" SUFFIX ".so"
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -89,5 +89,39 @@ case("channel", data, walls, [1, 4, 4, 4, 1, 1], {1: 0.0, 4: 1.0}, {3: 3, 4: 3, 
 column[3] = (3.0, 7.14)
 data = build("open", (6, 8.2), column, walls=True)
 case("open", data, walls, [1, 4, 4, 4, 0, 1], {4: 1.0}, {3: 3, 6: 3})
+
+# structure factor (keyword sq): the FFT (cloud-in-cell, interlaced, window divided out) against
+# the direct sum over the solid centres, within 1 % for the wave vectors with |n| <= M/16
+def direct_sq(points, k):
+    phase = points @ k
+    return (np.cos(phase).sum() ** 2 + np.sin(phase).sum() ** 2) / len(points)
+
+
+M = 64
+pts = np.array(chain + ring + pair + lone)
+for nprocs in (1, 4):
+    wd = os.path.join(WORK, f"sq-np{nprocs}")
+    os.makedirs(wd, exist_ok=True)
+    cmd = ([] if nprocs == 1 else ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)])
+    subprocess.run(cmd + [LMP, "-in", os.path.join(INPUTS, "in.hydrocluster"), "-log", "log", "-screen",
+                          "none", "-var", "data", os.path.join(WORK, "data.periodic"), "-var", "hcargs",
+                          f"sq {M}"], cwd=wd, check=True)
+    rows = []
+    for line in open(os.path.join(wd, "pn.dat")):
+        p = line.split()
+        if len(p) == 5 and not line.startswith("#"):
+            rows.append([float(v) for v in p[1:]])
+    rows = np.array(rows)
+    worst, count = 0.0, 0
+    for kx, ky, kz, sk in rows:
+        nx, ny = round(kx * 12 / (2 * np.pi)), round(ky * 12 / (2 * np.pi))
+        if abs(nx) <= M // 16 and abs(ny) <= M // 16:
+            ref = direct_sq(pts, np.array([kx, ky]))
+            worst = max(worst, abs(sk - ref) / max(ref, 1.0))
+            count += 1
+    ok = count == (2 * (M // 16) + 1) * (M // 16 + 1) and worst < 0.01 and len(rows) == M * (M // 2 + 1)
+    failed += not ok
+    print(f"hydrocluster sq np{nprocs}: {len(rows)} wave vectors, worst relative difference from the "
+          f"direct sum {worst:.3g} over {count} with |n| <= {M // 16} {'PASS' if ok else 'FAIL'}")
 print(f"check_hydrocluster: {'FAIL' if failed else 'OK'}")
 sys.exit(1 if failed else 0)

@@ -13,17 +13,21 @@
 
 #include "fix_rigid_noslip_boundary.h"
 #include "sdpd_body_pairs.h"
+#include "sdpd_structure_factor.h"
 
 #include "atom.h"
 #include "citeme.h"
 #include "domain.h"
 #include "error.h"
+#include "math_const.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include <fftw3.h>
 
 using namespace LAMMPS_NS;
 
@@ -44,7 +48,8 @@ enum { NVECTOR = 6 };
 
 ComputeHydrocluster::ComputeHydrocluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), rigid(nullptr), gap_factor(0.05), gap_absolute(0.0), last_step(-1),
-    nmax_atom(0), cluster_atom(nullptr)
+    nmax_atom(0), cluster_atom(nullptr), sq_grid(0), sq_plan(nullptr), sq_in(nullptr),
+    sq_out(nullptr), sq_rows(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_hydrocluster);
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute hydrocluster", error);
@@ -57,6 +62,10 @@ ComputeHydrocluster::ComputeHydrocluster(LAMMPS *lmp, int narg, char **arg) :
       if (gap_factor <= 0.0)
         error->all(FLERR, "Compute {}: gap must be > 0, got {}", STYLE, arg[iarg + 1]);
       gap_absolute = 0.0;
+    } else if (kw == "sq") {
+      sq_grid = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (sq_grid < 4 || sq_grid % 2)
+        error->all(FLERR, "Compute {}: sq grid must be even and >= 4, got {}", STYLE, arg[iarg + 1]);
     } else if (kw == "distance") {
       gap_absolute = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (gap_absolute <= 0.0)
@@ -74,11 +83,26 @@ ComputeHydrocluster::ComputeHydrocluster(LAMMPS *lmp, int narg, char **arg) :
   array_flag = 1;
   size_array_rows = (int) solids.size();
   size_array_cols = 2;
+  if (sq_grid) {
+    // the half spectrum of the real transform: (kx, ky, kz, S) per wave vector
+    const int dim = domain->dimension;
+    sq_rows = sq_grid * (dim == 3 ? sq_grid : 1) * (sq_grid / 2 + 1);
+    size_array_rows = sq_rows;
+    size_array_cols = 4;
+    const size_t nreal = (size_t) sq_grid * sq_grid * (dim == 3 ? sq_grid : 1);
+    sq_in = fftw_alloc_real(nreal);
+    sq_out = fftw_alloc_complex(sq_rows);
+    if (dim == 2)
+      sq_plan = fftw_plan_dft_r2c_2d(sq_grid, sq_grid, sq_in, (fftw_complex *) sq_out, FFTW_ESTIMATE);
+    else
+      sq_plan = fftw_plan_dft_r2c_3d(sq_grid, sq_grid, sq_grid, sq_in, (fftw_complex *) sq_out,
+                                     FFTW_ESTIMATE);
+  }
   extarray = 0;
   peratom_flag = 1;
   size_peratom_cols = 0;
   memory->create(vector, NVECTOR, "hydrocluster:vector");
-  memory->create(array, MAX(1, (int) solids.size()), 2, "hydrocluster:array");
+  memory->create(array, MAX(1, size_array_rows), size_array_cols, "hydrocluster:array");
 }
 
 ComputeHydrocluster::~ComputeHydrocluster()
@@ -86,6 +110,9 @@ ComputeHydrocluster::~ComputeHydrocluster()
   memory->destroy(vector);
   memory->destroy(array);
   memory->destroy(cluster_atom);
+  if (sq_plan) fftw_destroy_plan((fftw_plan) sq_plan);
+  if (sq_in) fftw_free(sq_in);
+  if (sq_out) fftw_free(sq_out);
 }
 
 void ComputeHydrocluster::find_members()
@@ -219,10 +246,60 @@ void ComputeHydrocluster::cluster()
   vector[3] = nsolid ? sum_sq / nsolid : 0.0;
   vector[4] = spanning ? 1.0 : 0.0;
   vector[5] = nsolid ? (double) in_clusters / nsolid : 0.0;
-  for (int n = 1; n <= nsolid; n++) {
-    array[n - 1][0] = n;
-    array[n - 1][1] = distribution[n];
+  if (sq_grid) {
+    structure_factor();
+  } else {
+    for (int n = 1; n <= nsolid; n++) {
+      array[n - 1][0] = n;
+      array[n - 1][1] = distribution[n];
+    }
   }
+}
+
+/* ----------------------------------------------------------------------
+   S(k) of the solid centres on the FFT grid of the box (every dimension
+   treated as periodic): cloud-in-cell deposit, FFTW, window divided out
+------------------------------------------------------------------------- */
+
+void ComputeHydrocluster::structure_factor()
+{
+  const int dim = domain->dimension, m = sq_grid;
+  double **x = rigid->body_center();
+  std::vector<const double *> points;
+  for (int ib : solids) points.push_back(x[ib]);
+  std::vector<double> grid;
+  // the plain grid, then the interlaced one (shifted by half a cell)
+  SDPD::cic_deposit(dim, m, domain->boxlo, domain->prd, 0.0, points, grid);
+  std::copy(grid.begin(), grid.end(), sq_in);
+  fftw_execute((fftw_plan) sq_plan);
+  const auto *out = (const fftw_complex *) sq_out;
+  std::vector<double> plain(2 * (size_t) sq_rows);
+  for (int r = 0; r < sq_rows; r++) {
+    plain[2 * r] = out[r][0];
+    plain[2 * r + 1] = out[r][1];
+  }
+  SDPD::cic_deposit(dim, m, domain->boxlo, domain->prd, 0.5, points, grid);
+  std::copy(grid.begin(), grid.end(), sq_in);
+  fftw_execute((fftw_plan) sq_plan);
+  const int nz = m / 2 + 1, ny = dim == 3 ? m : 1;
+  const double npoints = MAX(1.0, (double) points.size());
+  int row = 0;
+  for (int i = 0; i < m; i++)
+    for (int j = 0; j < ny; j++)
+      for (int k = 0; k < nz; k++, row++) {
+        // row-major r2c output: the last dimension is halved
+        const int nk[3] = {SDPD::wave_number(i, m), dim == 3 ? SDPD::wave_number(j, m) : k,
+                           dim == 3 ? k : 0};
+        double phase = 0.0;
+        for (int d = 0; d < 3; d++) {
+          array[row][d] = d < dim ? 2.0 * MathConst::MY_PI * nk[d] / domain->prd[d] : 0.0;
+          phase += MathConst::MY_PI * nk[d] / m;    // k_d h/2
+        }
+        const double c = std::cos(phase), s = std::sin(phase);
+        const double re = 0.5 * (plain[2 * row] + out[row][0] * c - out[row][1] * s);
+        const double im = 0.5 * (plain[2 * row + 1] + out[row][0] * s + out[row][1] * c);
+        array[row][3] = (re * re + im * im) / npoints / SDPD::cic_window_sq(dim, nk, m);
+      }
 }
 
 void ComputeHydrocluster::compute_vector()

@@ -45,6 +45,14 @@ class ComputeHydrocluster : public Compute {
   int nmax_atom;
   double *cluster_atom;
 
+  // structure factor (keyword sq): the global array is S(k) instead of p(N)
+  int sq_grid;             // grid points per dimension, 0: off
+  void *sq_plan;           // fftw_plan
+  double *sq_in;           // real grid
+  void *sq_out;            // fftw_complex half spectrum
+  int sq_rows;
+  void structure_factor();
+
   void find_members();
   void cluster();
   double threshold(int a, int b) const;
