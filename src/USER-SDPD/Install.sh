@@ -20,3 +20,15 @@ for file in *.cpp *.h; do
   test "$file" = sdpdplugin.cpp && continue
   action $file
 done
+
+# compute hydrocluster links FFTW3 directly: add/remove -lfftw3 in Makefile.package
+if (test $mode = 1) then
+  if (test -e ../Makefile.package) then
+    sed -i -e 's/[^ \t]*-lfftw3[^ \t]* //' ../Makefile.package
+    sed -i -e 's|^PKG_SYSLIB =[ \t]*|&-lfftw3 |' ../Makefile.package
+  fi
+elif (test $mode = 0) then
+  if (test -e ../Makefile.package) then
+    sed -i -e 's/[^ \t]*-lfftw3[^ \t]* //' ../Makefile.package
+  fi
+fi
