@@ -193,3 +193,9 @@ add_test(NAME fix:centers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_centers.sh ${SDPD_DIR} $<TARGET_FILE:lmp> ${INPUTS}
                  ${CMAKE_CURRENT_BINARY_DIR}/centers)
 set_tests_properties(fix:centers PROPERTIES PASS_REGULAR_EXPRESSION "centers: .* \\(PASS\\)")
+
+# ---- pair sdpd/quintic bb yes: boundary particles of different solids interact
+add_test(NAME pair:bb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bb.sh $<TARGET_FILE:lmp> ${INPUTS}
+                 ${CMAKE_CURRENT_BINARY_DIR}/bb)
+set_tests_properties(pair:bb PROPERTIES PASS_REGULAR_EXPRESSION "bb: .* \\(PASS\\)")

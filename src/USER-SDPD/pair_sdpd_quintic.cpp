@@ -64,8 +64,8 @@ const char cite_sdpd_quintic[] =
 
 PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
     Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
-    check_every(100), beta_max(1.5), solids(nullptr), solid(nullptr), bdata(nullptr), rho0(nullptr),
-    soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
+    check_every(100), beta_max(1.5), bb(0), solids(nullptr), solid(nullptr), bdata(nullptr),
+    rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
     nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
     invd2(nullptr), fcheck(nullptr), comm_mode(COMM_DENSITY), dt_warned(0)
 {
@@ -221,6 +221,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
   const int dim = domain->dimension;
 
   const SDPD::PairForce pf(dim, viscosity, thermal_energy(), update->dt);
+  const bool bb_pairs = bb != 0;
   const uint32_t useed = uint32_t(seed);
   const SDPD::Ziggurat &zig = SDPD::Ziggurat::table();
   const bigint step = update->ntimestep;
@@ -264,9 +265,10 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
         error->one(FLERR, "Pair style sdpd/quintic: atoms {} and {} are at the same position",
                    tag[i], tag[j]);
 
-      // particles of solids interact only with fluid particles: skip solid-solid
-      // pairs before any arithmetic (most pairs in dense suspensions)
-      if (SOLIDS && solid[i] >= 0 && solid[j] >= 0) continue;
+      // particles of one solid never interact, of different solids only with bb
+      // (the paper's BB model); skip before any arithmetic (most pairs in dense
+      // suspensions)
+      if (SOLIDS && solid[i] >= 0 && solid[j] >= 0 && (!bb_pairs || solid[i] == solid[j])) continue;
 
       const QuinticKernel &k = krow[jtype];
       const double r = std::sqrt(rsq);
@@ -277,7 +279,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
       double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
       double pt_i = pti, pt_j = pterm[j];
 
-      if (SOLIDS && (solid[i] >= 0 || solid[j] >= 0)) {
+      if (SOLIDS && ((solid[i] >= 0) != (solid[j] >= 0))) {
         // fluid-boundary pair: no-slip velocity of the boundary particle and
         // Neumann pressure p_b = p_f
         const bool i_fluid = solid[i] < 0;
@@ -507,6 +509,7 @@ void PairSDPDQuintic::settings(int narg, char **arg)
   pback = 0.0;
   check_every = 100;
   beta_max = 1.5;
+  bb = 0;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -524,6 +527,8 @@ void PairSDPDQuintic::settings(int narg, char **arg)
       beta_max = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (beta_max < 1.0)
         error->all(FLERR, "Pair style sdpd/quintic: beta_max must be >= 1, got {}", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "bb") == 0) {
+      bb = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "check_every") == 0) {
       check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (check_every < 0)
@@ -691,6 +696,7 @@ void PairSDPDQuintic::write_restart_settings(FILE *fp)
   fwrite(&pback, sizeof(double), 1, fp);
   fwrite(&check_every, sizeof(int), 1, fp);
   fwrite(&beta_max, sizeof(double), 1, fp);
+  fwrite(&bb, sizeof(int), 1, fp);
   fwrite(&mix_flag, sizeof(int), 1, fp);
 }
 
@@ -704,6 +710,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &pback, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &check_every, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &beta_max, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &bb, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&temperature, 1, MPI_DOUBLE, 0, world);
@@ -713,6 +720,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
   MPI_Bcast(&pback, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&check_every, 1, MPI_INT, 0, world);
   MPI_Bcast(&beta_max, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&bb, 1, MPI_INT, 0, world);
   MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
 }
 
@@ -781,6 +789,7 @@ void *PairSDPDQuintic::extract(const char *name, int &dim)
   if (strcmp(name, "pb") == 0) return (void *) &pback;
   if (strcmp(name, "viscous_form") == 0) return (void *) &viscous_form;
   if (strcmp(name, "beta_max") == 0) return (void *) &beta_max;
+  if (strcmp(name, "bb") == 0) return (void *) &bb;
   dim = 1;
   if (strcmp(name, "rho0") == 0) return (void *) rho0;
   if (strcmp(name, "soundspeed") == 0) return (void *) soundspeed;

@@ -64,6 +64,7 @@ class PairSDPDQuintic : public Pair {
   double pback;          // background pressure pb
   int check_every;       // steps between acceleration time-step checks (0 = off)
   double beta_max;       // cap of the no-slip velocity extrapolation (Morris et al.)
+  int bb;                // boundary particles of different solids interact (BB model)
 
   // solids of fix rigid/noslip-boundary (none: plain fluid)
   class Fix *solids;
