@@ -15,7 +15,10 @@ it further in. The default s_c = r_c/2 therefore counts the range 0.15 < s < 0.4
 twice (up to +37 %); with s_c = h/2 = 0.15, where SPH alone has dropped to
 0.87 of theory, the corrected force follows theory within about 11 % down to
 s = 0.01 a. Checks: SPH alone within 5 % for 0.25 <= s <= 0.45; corrected with
-s_c = h/2 within 15 % for 0.012 <= s <= 0.25. At s >= 0.5 the periodic images
+s_c = h/2 within 15 % for 0.012 <= s <= 0.25. With the pair's default cap
+beta_max 1.5 (run too, printed and plotted) SPH alone falls below theory from
+s ~ r_c/2 on, as in the 2012 paper, and the default s_c = r_c/2 is the right
+one (within ~11 %). At s >= 0.5 the periodic images
 (box 10 radii long, 7 wide) add 5-18 %; those points are printed, not checked.
 """
 import math
@@ -107,6 +110,7 @@ def full(work, v):
     g15, sph15 = squeeze_run(work, box, centres, True, s0, s1, beta_max=1.5)
     default = corrected(gaps, sph, SC_RUN)
     tuned = corrected(gaps, sph, SC_CHECK)
+    corrected15 = corrected(g15, sph15, SC_RUN)
     for s in (2.0, 1.0, 0.6, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2, 0.15, 0.1, 0.07, 0.05, 0.03, 0.02,
               0.015, 0.012):
         ref = brenner_two_spheres(s)
@@ -119,7 +123,8 @@ def full(work, v):
         print(f"{NAME} s = {s} a: theory {ref:.4g}; SPH alone {plain:.4g} ({plain / ref:.3f}); "
               f"corrected, s_c = r_c/2: {at_gap(gaps, default, s):.4g} ({at_gap(gaps, default, s) / ref:.3f}); "
               f"s_c = h/2: {at_gap(gaps, tuned, s):.4g} ({at_gap(gaps, tuned, s) / ref:.3f}); "
-              f"SPH alone with beta_max 1.5: {at_gap(g15, sph15, s) / ref:.3f} of theory (information)",
+              f"beta_max 1.5: SPH alone {at_gap(g15, sph15, s) / ref:.3f}, corrected with s_c = r_c/2 "
+              f"{at_gap(g15, corrected15, s) / ref:.3f} of theory (information)",
               flush=True)
     out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
     os.makedirs(out_dir, exist_ok=True)
@@ -141,6 +146,7 @@ def full(work, v):
     ax.loglog(gaps[keep], tuned[keep], "r-", label="SPH + lubricate/split, s_c = h/2")
     keep15 = g15 <= 2.05
     ax.loglog(g15[keep15], sph15[keep15], "c-.", label="SPH alone, beta_max 1.5")
+    ax.loglog(g15[keep15], corrected15[keep15], "g-.", label="beta_max 1.5 + lubricate/split, s_c = r_c/2")
     for sc, lab in ((0.45, "r_c/2"), (0.15, "h/2")):
         ax.axvline(sc, color="grey", lw=0.8)
         ax.text(sc * 1.03, 1.1, lab, color="grey")
