@@ -18,7 +18,9 @@ s = 0.01 a. Checks: SPH alone within 5 % for 0.25 <= s <= 0.45; corrected with
 s_c = h/2 within 15 % for 0.012 <= s <= 0.25. With the pair's default cap
 beta_max 1.5 (run too, printed and plotted) SPH alone falls below theory from
 s ~ r_c/2 on, as in the 2012 paper, and the default s_c = r_c/2 is the right
-one (within ~11 %). At s >= 0.5 the periodic images
+one (within ~11 %). Not checked, visible in the plot: when the last fluid particles are squeezed out
+of the gap (s = 0.035-0.045 a, about dx/5) SPH alone shows a transient spike of
+up to +60 %; a smaller one at s = 0.33 a. At s >= 0.5 the periodic images
 (box 10 radii long, 7 wide) add 5-18 %; those points are printed, not checked.
 """
 import math
