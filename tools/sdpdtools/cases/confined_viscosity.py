@@ -92,7 +92,7 @@ def full(work, v):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     counts = [8, 24, 40, 48, 56]
-    nstrain, skip = 6.0, 2.0
+    nstrain, skip = 5.0, 1.5
     implicit = {}
     for n in counts:
         # 68.7 %: long enough for 1e5 steps
