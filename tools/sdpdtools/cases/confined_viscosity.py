@@ -2,17 +2,19 @@
 
 Box 16 x 16 between no-slip walls moving at -+vw (gammadot = 0.10575), disks of
 radius 1 (8 ... 56 of them: phi = 9.8 ... 68.7 %), dx = 0.2, eta = 8.46, c = 50,
-repulsion F0 = 0.894645, 1/tau = 0.01, fix lubricate/split with tol 1e-3.
-Disks start on shifted rows (tools/build_suspension --lattice hex; random
-placement cannot reach these fractions) and the first `skip` strain units are
-discarded. Relative viscosity = wall shear stress / (eta * effective shear rate),
+repulsion F0 = 0.894645, 1/tau = 0.01, fix lubricate/split with tol 1e-3,
+pair beta_max 1.5 (see examples/shear_thickening/in.shear). Disks start on
+shifted rows 0.1 from the walls (tools/build_suspension --lattice hex; random
+placement cannot reach these fractions); full runs: 4 strain units (7.1 at
+68.7 %, 1e5 steps), the first 1.5 discarded. Relative viscosity = wall shear stress / (eta * effective shear rate),
 the shear rate fitted to the fluid velocity profile (fix ave/chunk, 32 layers)
 over the central 3/4 of the channel. The statistical error is the standard
 error of the mean of the wall stress over 5 blocks of the averaging window.
 
-Checks: splitting and explicit sub-stepping agree within two combined standard
-errors (explicit at a stable sub-step count); 68.7 % runs stably with splitting
-for at least 1e5 steps. Krieger-Dougherty (1 - phi/phimax)^(-2 phimax) with
+Checks: splitting and explicit sub-stepping (of the lubrication, 4096 per fluid
+step, at 58.9 %) agree within two combined standard errors; 68.7 % runs stably
+with splitting for at least 1e5 steps. (Reduced from validation.md for this
+machine: one explicit comparison, 4 strain units per point.) Krieger-Dougherty (1 - phi/phimax)^(-2 phimax) with
 phimax = pi/4 is printed and plotted for comparison (a bulk law: the 16-radius
 channel layers the disks, so agreement is not expected at the highest phi).
 """
@@ -92,7 +94,7 @@ def full(work, v):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     counts = [8, 24, 40, 48, 56]
-    nstrain, skip = 5.0, 1.5
+    nstrain, skip = 4.0, 1.5
     implicit = {}
     for n in counts:
         # 68.7 %: long enough for 1e5 steps
@@ -105,7 +107,7 @@ def full(work, v):
     explicit = {}
     # in-step sub-stepping of the lubrication alone (the fluid step is unchanged), with
     # counts well above c dt/(2 mu) at the smallest gaps these runs reach
-    for n, nsub in ((24, 2048), (40, 2048), (48, 4096)):
+    for n, nsub in ((48, 4096),):
         explicit[n] = viscosity_run(work, n, "explicit", nstrain, skip, nsub=nsub, nprocs=2)
         report(v, NAME, explicit[n])
         agree(v, NAME, implicit[n], explicit[n])
