@@ -1,7 +1,8 @@
 #!/bin/bash
 # Centre atoms change nothing in the dynamics (bodies move as without them to
 # 1e-10), sit on the body centres (1e-9), and compute msd on them gives the
-# bodies' mean square displacement.
+# bodies' mean square displacement; tools/analyze_msd and tools/analyze_rdf read
+# the compute msd / rdf outputs (and refuse malformed files).
 set -eu
 top=$1 lmp=$2 inputs=$3 work=$4
 rm -rf "$work" && mkdir -p "$work/with" "$work/without" && cd "$work"
@@ -10,6 +11,13 @@ b="$top/tools/build_suspension"
 "$b" --dim 2 --box 8 8 --dx 0.1 --rc 0.45 --radius 1 --count 3 --gap 0.3 --seed 5 -o data.without > /dev/null
 (cd with && "$lmp" -in "$inputs/in.centers" -var data ../data.with -var centers yes -log log -screen none)
 (cd without && "$lmp" -in "$inputs/in.centers" -var data ../data.without -log log -screen none)
+# the MSD and RDF tools on these outputs, and on malformed input
+"$top/tools/analyze_msd" with/msd_t.dat --dt 0.0005 --png msd.png | grep -q "^D = " || { echo "centers: analyze_msd FAIL"; exit 1; }
+"$top/tools/analyze_rdf" with/rdf.dat --png rdf.png | grep -q "first peak" || { echo "centers: analyze_rdf FAIL"; exit 1; }
+test -s msd.png && test -s rdf.png || { echo "centers: tool plots FAIL"; exit 1; }
+echo "1 2 x" > bad.dat
+"$top/tools/analyze_msd" bad.dat --dt 1 2>&1 | grep -q "analyze_msd: error: bad.dat:1: not numbers" || { echo "centers: analyze_msd bad input FAIL"; exit 1; }
+"$top/tools/analyze_rdf" bad.dat 2>&1 | grep -q "analyze_rdf: error" || { echo "centers: analyze_rdf bad input FAIL"; exit 1; }
 /usr/bin/python3 - "$work" <<'PY'
 import sys, numpy as np
 w = sys.argv[1]

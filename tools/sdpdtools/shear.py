@@ -11,7 +11,7 @@ class BadInput(ValueError):
     pass
 
 
-def _rows(path, ncols_min):
+def read_rows(path, ncols_min):
     if not os.path.exists(path):
         raise BadInput(f"{path}: no such file")
     rows = []
@@ -32,7 +32,7 @@ def _rows(path, ncols_min):
 def read_stress(path):
     """stress.dat of in.shear: columns step strain sigma sweeps min_gap largest spanning
     n_avg w_avg (the cluster columns may be absent in older files)."""
-    rows = [r for r in _rows(path, 3)]
+    rows = [r for r in read_rows(path, 3)]
     width = min(len(r) for r in rows)
     if width < 5:
         raise BadInput(f"{path}: expected at least 5 columns (step strain sigma sweeps min_gap), got {width}")
@@ -42,7 +42,7 @@ def read_stress(path):
 def read_chunks(path):
     """Last block of a fix ave/chunk file with one value: array of (coord, count, value)."""
     blocks, block = [], None
-    for r in _rows(path, 3):
+    for r in read_rows(path, 3):
         if len(r) == 3:
             block = []
             blocks.append(block)
@@ -58,7 +58,7 @@ def read_chunks(path):
 def read_vector_blocks(path):
     """Blocks of a fix ave/time mode vector file: list of (step, array of rows)."""
     out, current, left = [], None, 0
-    for r in _rows(path, 2):
+    for r in read_rows(path, 2):
         if left == 0:
             if len(r) != 2:
                 raise BadInput(f"{path}: expected a 'step rows' header line, got {r}")
