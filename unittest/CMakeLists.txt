@@ -199,3 +199,9 @@ add_test(NAME pair:bb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bb.sh $<TARGET_FILE:lmp> ${INPUTS}
                  ${CMAKE_CURRENT_BINARY_DIR}/bb)
 set_tests_properties(pair:bb PROPERTIES PASS_REGULAR_EXPRESSION "bb: .* \\(PASS\\)")
+
+# ---- polydisperse solids (d_radius): lubrication with the reduced radius, momentum
+add_test(NAME fix:polydisperse
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_polydisperse.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
+                 ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/polydisperse)
+set_tests_properties(fix:polydisperse PROPERTIES PASS_REGULAR_EXPRESSION "polydisperse: .* \\(PASS\\)")
