@@ -205,3 +205,11 @@ add_test(NAME fix:polydisperse
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_polydisperse.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
                  ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/polydisperse)
 set_tests_properties(fix:polydisperse PROPERTIES PASS_REGULAR_EXPRESSION "polydisperse: .* \\(PASS\\)")
+
+# ---- shape general: per-particle surface data rotate with the body (1 and 2 ranks)
+add_test(NAME fix:general-shape
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_general_shape.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
+                 ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/general-shape)
+set_tests_properties(fix:general-shape PROPERTIES PASS_REGULAR_EXPRESSION "general shape: .* \\(PASS\\)")
+sdpd_fix_error_test(general-property "molecule shape general d2_nosuch wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+  "ERROR: Fix rigid/noslip-boundary: surface property d2_nosuch is not a per-atom floating-point array with 6 columns")

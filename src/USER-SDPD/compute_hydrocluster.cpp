@@ -123,6 +123,8 @@ void ComputeHydrocluster::find_members()
   if (!rigid)
     error->all(FLERR, "Compute {}: fix {} is {}, not rigid/noslip-boundary", STYLE, rigid_id,
                fix->style);
+  if (rigid->is_general_shape())
+    error->all(FLERR, "Compute {}: needs disks or spheres (fix {} has shape general)", STYLE, rigid_id);
 
   // solids and walls with atoms in the group
   const int nbody = rigid->body_count();

@@ -169,6 +169,8 @@ void FixLubricateSplit::init()
   rigid = dynamic_cast<FixRigidNoslipBoundary *>(fix);
   if (!rigid)
     error->all(FLERR, "Fix {}: fix {} is {}, not rigid/noslip-boundary", STYLE, rigid_id, fix->style);
+  if (rigid->is_general_shape())
+    error->all(FLERR, "Fix {}: needs disks or spheres (fix {} has shape general)", STYLE, rigid_id);
   if (rigid->attached_stage() && rigid->attached_stage() != this)
     error->all(FLERR, "Fix {}: fix {} already has a lubrication fix", STYLE, rigid_id);
   if (utils::strmatch(update->integrate_style, "^respa"))

@@ -65,11 +65,22 @@ NoslipBoundaryArgs::NoslipBoundaryArgs(LAMMPS *lmp, int narg, char **arg)
   while (iarg < narg) {
     const std::string word = arg[iarg];
     if (iarg >= 4 && word == "shape") {
-      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix rigid/noslip-boundary shape", error);
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix rigid/noslip-boundary shape", error);
       const std::string kind = arg[iarg + 1];
+      if (kind == "general") {
+        // shape general d2_name: per-atom surface data, no radius
+        if (!utils::strmatch(arg[iarg + 2], "^d2_"))
+          error->all(FLERR, "Fix {}: shape general needs a d2_name property, got {}", STYLE,
+                     arg[iarg + 2]);
+        shape = 3;
+        surface_property = arg[iarg + 2] + 3;
+        iarg += 3;
+        continue;
+      }
       if (kind == "disk") shape = 1;
       else if (kind == "sphere") shape = 2;
-      else error->all(FLERR, "Fix {}: shape must be disk or sphere, got {}", STYLE, kind);
+      else error->all(FLERR, "Fix {}: shape must be disk, sphere or general, got {}", STYLE, kind);
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix rigid/noslip-boundary shape", error);
       if (strcmp(arg[iarg + 2], "radius") != 0)
         error->all(FLERR, "Fix {}: expected 'radius' after shape {}, got {}", STYLE, kind,
                    arg[iarg + 2]);
@@ -123,7 +134,7 @@ NoslipBoundaryArgs::NoslipBoundaryArgs(LAMMPS *lmp, int narg, char **arg)
 FixRigidNoslipBoundary::FixRigidNoslipBoundary(LAMMPS *lmp, int narg, char **arg) :
     NoslipBoundaryArgs(lmp, narg, arg),
     FixRigid(lmp, (int) rigid_argv.size(), rigid_argv.data()), nmax_b(0), solid(nullptr),
-    bdata(nullptr), checked(false), stage(nullptr)
+    bdata(nullptr), checked(false), stage(nullptr), surface_index(-1)
 {
   if (lmp->citeme) lmp->citeme->add(cite_noslip);
   if (shape == SHAPE_NONE && (int) walls.size() < nbody)
@@ -146,6 +157,13 @@ FixRigidNoslipBoundary::FixRigidNoslipBoundary(LAMMPS *lmp, int narg, char **arg
     if (atom->find_custom(radius_property.c_str(), flag, cols) < 0 || flag != 1 || cols != 0)
       error->all(FLERR, "Fix {}: radius property d_{} is not a per-atom floating-point vector",
                  STYLE, radius_property);
+  }
+  if (!surface_property.empty()) {
+    int flag, cols;
+    surface_index = atom->find_custom(surface_property.c_str(), flag, cols);
+    if (surface_index < 0 || flag != 1 || cols != 6)
+      error->all(FLERR, "Fix {}: surface property d2_{} is not a per-atom floating-point array "
+                 "with 6 columns (s - r and the normal)", STYLE, surface_property);
   }
   comm_forward = 1 + B_NCOL;
   body_radius.assign(nbody, -1.0);
@@ -214,9 +232,11 @@ void FixRigidNoslipBoundary::full_solid_mass_and_inertia()
   }
 
   for (int ib = 0; ib < nbody; ib++) {
-    if (is_wall[ib]) {
+    // walls, and general shapes (mass and inertia from fix rigid: its atoms or infile)
+    if (is_wall[ib] || shape == SHAPE_GENERAL) {
       // fix rigid sets omega only in its setup(), after our first pre_force
       body_radius[ib] = -1.0;
+      if (shape == SHAPE_GENERAL && !is_wall[ib]) body_radius[ib] = 0.0;
       MathExtra::angmom_to_omega(angmom[ib], ex_space[ib], ey_space[ib], ez_space[ib],
                                  inertia[ib], omega[ib]);
       continue;
@@ -321,6 +341,15 @@ void FixRigidNoslipBoundary::setup(int vflag)
 
 void FixRigidNoslipBoundary::setup_pre_force(int vflag)
 {
+  if (surface_index >= 0) {
+    frame_prev.resize(9 * nbody);
+    for (int ib = 0; ib < nbody; ib++)
+      for (int d = 0; d < 3; d++) {
+        frame_prev[9 * ib + d] = ex_space[ib][d];
+        frame_prev[9 * ib + 3 + d] = ey_space[ib][d];
+        frame_prev[9 * ib + 6 + d] = ez_space[ib][d];
+      }
+  }
   pre_force(vflag);
 }
 
@@ -333,8 +362,36 @@ void FixRigidNoslipBoundary::pre_force(int)
     memory->create(solid, nmax_b, "rigid/noslip-boundary:solid");
     memory->create(bdata, nmax_b, B_NCOL, "rigid/noslip-boundary:bdata");
   }
+  if (surface_index >= 0) rotate_surface_data();
   fill_boundary_data();
   comm->forward_comm(this);
+}
+
+// general shapes: the per-atom surface vectors (lab frame) follow the rotation of
+// their body since the last update, so the property always holds current values
+// (and restart files and later runs see them)
+void FixRigidNoslipBoundary::rotate_surface_data()
+{
+  double **surf = atom->darray[surface_index];
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int ib = body[i];
+    if (ib < 0 || is_wall[ib]) continue;
+    const double *p = &frame_prev[9 * ib];
+    for (int k = 0; k < 2; k++) {
+      double *v = surf[i] + 3 * k, local[3];
+      MathExtra::transpose_matvec(p, p + 3, p + 6, v, local);
+      MathExtra::matvec(ex_space[ib], ey_space[ib], ez_space[ib], local, v);
+    }
+    double *n = surf[i] + 3;
+    const double len = std::sqrt(MathExtra::lensq3(n));
+    if (len > 0.0) MathExtra::scale3(1.0 / len, n);
+  }
+  for (int ib = 0; ib < nbody; ib++)
+    for (int d = 0; d < 3; d++) {
+      frame_prev[9 * ib + d] = ex_space[ib][d];
+      frame_prev[9 * ib + 3 + d] = ey_space[ib][d];
+      frame_prev[9 * ib + 6 + d] = ez_space[ib][d];
+    }
 }
 
 void FixRigidNoslipBoundary::fill_boundary_data()
@@ -358,7 +415,13 @@ void FixRigidNoslipBoundary::fill_boundary_data()
       b[B_OMEGA + d] = omega[ib][d];
     }
     b[B_RADIUS] = body_radius[ib];
-    if (is_wall[ib]) {
+    if (surface_index >= 0 && !is_wall[ib]) {
+      // general shape: the tangent plane at the particle's nearest surface point
+      const double *sv = atom->darray[surface_index][i];
+      b[B_RADIUS] = -1.0;
+      for (int d = 0; d < 3; d++) b[B_NORMAL + d] = sv[3 + d];
+      b[B_DEPTH] = MathExtra::dot3(sv, sv + 3);
+    } else if (is_wall[ib]) {
       const double *n = &plane[6 * ib], *off = &plane[6 * ib + 3];
       // depth of the particle below the plane through xcm + off
       double depth = 0.0;
@@ -422,9 +485,9 @@ void FixRigidNoslipBoundary::check_setup()
     return std::sqrt(MathExtra::lensq3(d)) - body_radius[ib];
   };
 
-  // overlapping solids
+  // overlapping solids (disks and spheres: general shapes are not checked)
   for (int a = 0; a < nbody; a++) {
-    if (is_wall[a]) continue;
+    if (is_wall[a] || shape == SHAPE_GENERAL) continue;
     for (int b = 0; b < nbody; b++) {
       if (b == a || (!is_wall[b] && b < a)) continue;
       const double gap = surface_distance(b, xcm[a]) - body_radius[a];
@@ -441,12 +504,17 @@ void FixRigidNoslipBoundary::check_setup()
     double unwrap[3];
     if (body[i] >= 0) {
       domain->unmap(x[i], xcmimage[i], unwrap);
-      const double depth = -surface_distance(body[i], unwrap);
+      double depth = -surface_distance(body[i], unwrap);
+      if (surface_index >= 0 && !is_wall[body[i]]) {
+        const double *sv = atom->darray[surface_index][i];
+        depth = MathExtra::dot3(sv, sv + 3);
+      }
       depth_max[body[i]] = MAX(depth_max[body[i]], depth);
       depth_min[body[i]] = MIN(depth_min[body[i]], depth);
     } else {
       for (int ib = 0; ib < nbody; ib++)
-        if (surface_distance(ib, x[i]) < 0.0) inside_local = MAX(inside_local, atom->tag[i]);
+        if ((is_wall[ib] || shape != SHAPE_GENERAL) && surface_distance(ib, x[i]) < 0.0)
+          inside_local = MAX(inside_local, atom->tag[i]);
     }
   }
   tagint inside = 0;

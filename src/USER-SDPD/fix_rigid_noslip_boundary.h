@@ -32,9 +32,10 @@ struct NoslipBoundaryArgs {
   };
   std::vector<std::string> rigid_args;    // what fix rigid parses
   std::vector<char *> rigid_argv;
-  int shape = 0;                          // SHAPE_DISK or SHAPE_SPHERE
+  int shape = 0;                          // SHAPE_DISK, SHAPE_SPHERE or SHAPE_GENERAL
   double radius = 0.0;                    // uniform radius, or
   std::string radius_property;            // per-atom radius d_name
+  std::string surface_property;           // general: per-atom d2_name[6], s - r_b and n (lab)
   double density = -1.0;                  // solid density; < 0: rho0 of the pair
   std::vector<Wall> walls;
   std::vector<int> fixed_bodies;          // bodies with prescribed V and Omega
@@ -69,6 +70,7 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   double radius_of(int ib) const { return body_radius[ib]; }
   const double *body_radii() const { return body_radius.data(); }
   bool is_plane_wall(int ib) const { return is_wall[ib] != 0; }
+  bool is_general_shape() const { return shape == SHAPE_GENERAL; }
   void wall_plane(int ib, double n[3], double off[3]) const;
   tagint body_id(int ib) const { return body2mol ? body2mol[ib] : ib + 1; }
   const int *atom_body() const { return body; }
@@ -86,7 +88,7 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  enum { SHAPE_NONE, SHAPE_DISK, SHAPE_SPHERE };
+  enum { SHAPE_NONE, SHAPE_DISK, SHAPE_SPHERE, SHAPE_GENERAL };
 
  protected:
   std::vector<double> body_radius;          // per body; < 0 for walls
@@ -99,7 +101,11 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   bool checked;
   BodyStage *stage;
 
+  int surface_index;                        // custom array of the general-shape surface data
+  std::vector<double> frame_prev;           // per body, 9: ex ey ez at the last surface update
+
   void compute_forces_and_torques() override;
+  void rotate_surface_data();
   void full_solid_mass_and_inertia();
   void set_wall_geometry();
   void fill_boundary_data();
