@@ -118,7 +118,7 @@ sdpd_fix_error_test(noshape "molecule wall 1 plane 0 1 0 0"
 sdpd_fix_error_test(wallbody "molecule wall 3 plane 0 1 0 0 wall 1 plane 0 -1 0 -1"
   "ERROR: Numeric index 3 is out of bounds \\(1-2\\)")
 sdpd_fix_error_test(shape "molecule shape cube radius 1 wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
-  "ERROR: Fix rigid/noslip-boundary: shape must be disk or sphere, got cube")
+  "ERROR: Fix rigid/noslip-boundary: shape must be disk, sphere or general, got cube")
 sdpd_fix_error_test(sphere2d "molecule shape sphere radius 1"
   "ERROR: Fix rigid/noslip-boundary: shape sphere needs dimension 3")
 sdpd_fix_error_test(normal "molecule wall 1 plane 0 0 0 0 wall 2 plane 0 -1 0 -1"
