@@ -126,7 +126,9 @@ sdpd_fix_error_test(normal "molecule wall 1 plane 0 0 0 0 wall 2 plane 0 -1 0 -1
 sdpd_fix_error_test(pair "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
   "ERROR: Fix rigid/noslip-boundary needs pair style sdpd/quintic" -var pair "zero 0.3" -var coeff "* *")
 sdpd_fix_error_test(inside "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
-  "ERROR: Fix rigid/noslip-boundary: fluid atom [0-9]+ lies inside a solid" -var fluidgap 0.1)
+  "ERROR: Fix rigid/noslip-boundary: fluid atom [0-9]+ lies inside a solid by more than r_c/3" -var fluidgap 0.2)
+sdpd_fix_error_test(shallow-inside "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+  "WARNING: Fix rigid/noslip-boundary: [0-9]+ fluid atoms lie inside solids, by at most 0.05 \\(< r_c/3" -var fluidgap 0.1)
 sdpd_fix_error_test(thin-layer "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
   "WARNING: Fix rigid/noslip-boundary: boundary layer of body 1 is 0.3 thick, thinner than the cutoff 0.45"
   -var rc 0.45)

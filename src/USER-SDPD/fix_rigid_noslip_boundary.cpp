@@ -499,7 +499,13 @@ void FixRigidNoslipBoundary::check_setup()
 
   // boundary layer thickness and fluid particles inside solids
   std::vector<double> depth_max(nbody, 0.0), depth_min(nbody, 1e300), all_max(nbody), all_min(nbody);
+  // fluid atoms inside solids: deeper than r_c/3 is an error (a wrong data file);
+  // shallower is the surface penetration a sheared dense suspension can have
+  // when a run continues from its state: a warning
+  const double deep = cutmax / 3.0;
   tagint inside_local = 0;
+  bigint shallow_local = 0;
+  double shallow_depth_local = 0.0;
   for (int i = 0; i < nlocal; i++) {
     double unwrap[3];
     if (body[i] >= 0) {
@@ -512,16 +518,31 @@ void FixRigidNoslipBoundary::check_setup()
       depth_max[body[i]] = MAX(depth_max[body[i]], depth);
       depth_min[body[i]] = MIN(depth_min[body[i]], depth);
     } else {
-      for (int ib = 0; ib < nbody; ib++)
-        if ((is_wall[ib] || shape != SHAPE_GENERAL) && surface_distance(ib, x[i]) < 0.0)
+      for (int ib = 0; ib < nbody; ib++) {
+        if (!is_wall[ib] && shape == SHAPE_GENERAL) continue;
+        const double dist = surface_distance(ib, x[i]);
+        if (dist >= 0.0) continue;
+        if (-dist > deep) {
           inside_local = MAX(inside_local, atom->tag[i]);
+        } else {
+          shallow_local++;
+          shallow_depth_local = MAX(shallow_depth_local, -dist);
+        }
+      }
     }
   }
   tagint inside = 0;
   MPI_Allreduce(&inside_local, &inside, 1, MPI_LMP_TAGINT, MPI_MAX, world);
   if (inside)
-    error->all(FLERR, "Fix {}: fluid atom {} lies inside a solid (remove fluid atoms inside the "
-               "solids)", STYLE, inside);
+    error->all(FLERR, "Fix {}: fluid atom {} lies inside a solid by more than r_c/3 (remove fluid "
+               "atoms inside the solids)", STYLE, inside);
+  bigint shallow = 0;
+  double shallow_depth = 0.0;
+  MPI_Allreduce(&shallow_local, &shallow, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&shallow_depth_local, &shallow_depth, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (shallow && comm->me == 0)
+    error->warning(FLERR, "Fix {}: {} fluid atoms lie inside solids, by at most {:.3g} (< r_c/3: "
+                   "surface penetration, accepted)", STYLE, shallow, shallow_depth);
   MPI_Allreduce(depth_max.data(), all_max.data(), nbody, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(depth_min.data(), all_min.data(), nbody, MPI_DOUBLE, MPI_MIN, world);
   for (int ib = 0; ib < nbody; ib++) {

@@ -109,7 +109,7 @@ def smallest_stable(work, data, strain, tag, make_vars, limit):
 def dense(work, out, name, strain=0.05):
     data0 = dense_data(work)
     pre = os.path.join(work, "data.presheared")
-    if dense_run(work, data0, "preshear", 1.0, save=pre, dosave=1) is None:
+    if not os.path.exists(pre) and dense_run(work, data0, "preshear", 1.0, save=pre, dosave=1) is None:
         raise RuntimeError("the pre-shear run with splitting failed")
     split = dense_run(work, pre, "split", strain, init="keep")
     if split is None:
