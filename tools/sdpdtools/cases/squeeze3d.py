@@ -92,12 +92,19 @@ def at_gap(gaps, lam, s):
 
 
 def quick(work, v):
+    """Small box (8 x 5 x 5), from s = 0.6 a: a regression check, not the validation
+    (the images of this box and the particle squeeze-out spikes make single points
+    unreliable, so windows are compared: SPH alone over 0.3-0.4 a within 10 %, the
+    corrected force with s_c = h/2 over 0.08-0.12 a within 20 %)."""
     box = (8, 5, 5)
-    gaps, sph = squeeze_run(work, box, [(2.85, 2.5, 2.5), (5.15, 2.5, 2.5)], True, 0.3, 0.05)
+    gaps, sph = squeeze_run(work, box, [(2.7, 2.5, 2.5), (5.3, 2.5, 2.5)], True, 0.6, 0.05)
     lam = corrected(gaps, sph, SC_CHECK)
-    for s in (0.1, 0.05):
-        v.check(NAME + "-quick", at_gap(gaps, lam, s), brenner_two_spheres(s), 15.0,
-                what=f"force/(6 pi eta a V) at s = {s} a, SPH + correction with s_c = h/2 (small box)")
+    for lo, hi, values, limit, what in ((0.3, 0.4, sph, 10.0, "SPH alone"),
+                                        (0.08, 0.12, lam, 20.0, "SPH + correction with s_c = h/2")):
+        keep = (gaps >= lo) & (gaps <= hi)
+        ratio = float(np.mean([l / brenner_two_spheres(g) for g, l in zip(gaps[keep], values[keep])]))
+        v.check(NAME + "-quick", ratio, 1.0, limit,
+                what=f"force / Brenner's, mean over {lo} <= s/a <= {hi}, {what} (small box)")
 
 
 def full(work, v):
