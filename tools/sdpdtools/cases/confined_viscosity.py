@@ -3,10 +3,12 @@
 Box 16 x 16 between no-slip walls moving at -+vw (gammadot = 0.10575), disks of
 radius 1 (8 ... 56 of them: phi = 9.8 ... 68.7 %), dx = 0.2, eta = 8.46, c = 50,
 repulsion F0 = 0.894645, 1/tau = 0.01, fix lubricate/split with tol 1e-3,
-pair beta_max 1.5 (see examples/shear_thickening/in.shear). Disks start on
-shifted rows 0.1 from the walls (tools/build_suspension --lattice hex; random
-placement cannot reach these fractions); full runs: 4 strain units (7.1 at
-68.7 %, 1e5 steps), the first 1.5 discarded. Relative viscosity = wall shear stress / (eta * effective shear rate),
+pair beta_max 1.5 (see examples/shear_thickening/in.shear). Disks start at
+random (minimum gap 0.05) where random placement succeeds (phi <~ 0.5), else on
+shifted rows 0.1 from the walls (tools/build_suspension --lattice hex); a
+lattice start shears in layers and gives far too low a viscosity (2.9 instead
+of 4.9 at phi = 0.491). Full runs: 4 strain units (7.1 at 68.7 %, 1e5 steps),
+the first 1.5 discarded. Relative viscosity = wall shear stress / (eta * effective shear rate),
 the shear rate fitted to the fluid velocity profile (fix ave/chunk, 32 layers)
 over the central 3/4 of the channel. The statistical error is the standard
 error of the mean of the wall stress over 5 blocks of the averaging window.
@@ -43,9 +45,18 @@ def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1,
     wd = os.path.join(work, tag)
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.suspension")
-    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(lx), str(LY), "--dx", "0.2",
-                    "--rc", "0.9", "--radius", "1", "--count", str(count), "--lattice", "hex",
-                    "--walls", "--gap", "0.1", "-o", data], check=True, capture_output=True)
+    base = ["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(lx), str(LY), "--dx", "0.2",
+            "--rc", "0.9", "--radius", "1", "--count", str(count), "--walls", "-o", data]
+    # random placement where it is possible (phi <~ 0.5; a lattice start shears in
+    # layers and gives a viscosity far too low, measured 2.9 instead of 4.9 at
+    # phi = 0.491), shifted rows above
+    placed = False
+    for seed in range(1, 6):
+        if subprocess.run(base + ["--gap", "0.05", "--seed", str(seed)], capture_output=True).returncode == 0:
+            placed = True
+            break
+    if not placed:
+        subprocess.run(base + ["--lattice", "hex", "--gap", "0.1"], check=True, capture_output=True)
     log = run(SCRIPT, wd, dict(data=data, mode=mode, nsub=nsub, tol=tol, nstrain=nstrain, skip=skip,
                                Lx=lx), nprocs=nprocs)
     rows = read_stress(os.path.join(wd, "stress.dat"))
