@@ -183,31 +183,21 @@ void ComputeHydrocluster::cluster()
   std::vector<int> index(rigid->body_count(), -1);    // body -> position in solids
   for (int k = 0; k < nsolid; k++) index[solids[k]] = k;
 
-  SDPD::PeriodicBox box;
-  box.dim = domain->dimension;
   double rmax = 0.0;
   for (int ib : solids) rmax = MAX(rmax, radius[ib]);
-  for (int d = 0; d < 3; d++) {
-    box.lo[d] = domain->boxlo[d];
-    box.len[d] = domain->prd[d];
-    box.periodic[d] = domain->periodicity[d] != 0;
-  }
   SDPD::DisjointSets sets(nsolid);
   const double range = gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax;
-  SDPD::for_each_near_pair(box, solids, x, radius, range, [&](int a, int b, const double *, double gap) {
+  SDPD::for_each_near_pair(rigid->periodic_box(), solids, x, radius, range, [&](int a, int b, const double *, double gap) {
     if (gap < threshold(a, b)) sets.unite(index[a], index[b]);
   });
 
   // wall contacts: a bit per wall index (up to 32 walls) on each cluster root
   std::vector<unsigned> touches(nsolid, 0u);
   for (size_t kw = 0; kw < walls.size() && kw < 32; kw++) {
-    double n[3], off[3];
-    const int w = walls[kw];
-    rigid->wall_plane(w, n, off);
+    double n[3];
     for (int k = 0; k < nsolid; k++) {
       const int a = solids[k];
-      double gap = -radius[a];
-      for (int d = 0; d < 3; d++) gap += (x[a][d] - x[w][d] - off[d]) * n[d];
+      const double gap = rigid->wall_distance(walls[kw], x[a], n) - radius[a];
       if (gap < threshold(a, -1)) touches[sets.find(k)] |= 1u << kw;
     }
   }

@@ -28,7 +28,6 @@
 #include "modify.h"
 #include "pair.h"
 #include "platform.h"
-#include "respa.h"
 #include "update.h"
 
 #include <cmath>
@@ -238,13 +237,14 @@ void FixLubricateSplit::init()
 }
 
 /* ----------------------------------------------------------------------
-   pairs of active solids (and solid-wall pairs) with gap below range, at
-   the current body positions, in an order that depends only on the body
-   data (identical on every rank); lubrication: also their coefficients
+   pairs of active solids (and solid-wall pairs) with gap below the search
+   range max(s_c, repulsion range), at the current body positions, in an order
+   that depends only on the body data (identical on every rank)
 ------------------------------------------------------------------------- */
 
-void FixLubricateSplit::find_pairs(double range, bool lubrication)
+void FixLubricateSplit::find_pairs()
 {
+  const double range = MAX(sc_used, rep_cut);
   pairs.clear();
   min_gap = range;
   const int nbody = rigid->body_count();
@@ -255,13 +255,7 @@ void FixLubricateSplit::find_pairs(double range, bool lubrication)
       error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g}) at step {}", STYLE,
                  rigid->body_id(a), rigid->body_id(b), gap, update->ntimestep);
     min_gap = MIN(min_gap, gap);
-    if (gap >= range) return;
-    NearPair p{a, b, {e[0], e[1], e[2]}, gap, 0.0};
-    if (lubrication) {
-      const double ra = rigid->radius_of(a), rb = rigid->is_plane_wall(b) ? -1.0 : rigid->radius_of(b);
-      p.c = SqueezeResistance::correction(dim, eta_used, ra, rb, gap, sc_used);
-    }
-    pairs.push_back(p);
+    pairs.push_back(NearPair{a, b, {e[0], e[1], e[2]}, gap, 0.0});
   };
 
   // solid-wall
@@ -270,45 +264,51 @@ void FixLubricateSplit::find_pairs(double range, bool lubrication)
     if (active[ib]) (rigid->is_plane_wall(ib) ? walls : spheres).push_back(ib);
   for (int a : spheres)
     for (int w : walls) {
-      double n[3], off[3];
-      rigid->wall_plane(w, n, off);
-      double gap = -rigid->radius_of(a);
-      for (int d = 0; d < 3; d++) gap += (x[a][d] - x[w][d] - off[d]) * n[d];
+      double n[3];
+      const double gap = rigid->wall_distance(w, x[a], n) - rigid->radius_of(a);
       if (gap < range) add_pair(a, w, n, gap);
     }
 
   // solid-solid: cell list of the centres (sdpd_body_pairs.h)
-  SDPD::PeriodicBox box;
-  box.dim = dim;
-  for (int d = 0; d < 3; d++) {
-    box.lo[d] = domain->boxlo[d];
-    box.len[d] = domain->prd[d];
-    box.periodic[d] = domain->periodicity[d] != 0;
-  }
-  SDPD::for_each_near_pair(box, spheres, x, rigid->body_radii(), range,
+  SDPD::for_each_near_pair(rigid->periodic_box(), spheres, x, rigid->body_radii(), range,
                            [&](int a, int b, const double *e, double gap) { add_pair(a, b, e, gap); });
+  search_step = update->ntimestep;
 }
 
 /* ----------------------------------------------------------------------
    the lubrication stage on the body velocities (after the half kick)
 ------------------------------------------------------------------------- */
 
+namespace {
+// adds the wall time of its scope to a counter
+struct ScopedTimer {
+  double &total;
+  const double start;
+  explicit ScopedTimer(double &t) : total(t), start(platform::walltime()) {}
+  ~ScopedTimer() { total += platform::walltime() - start; }
+};
+}    // namespace
+
 void FixLubricateSplit::velocity_stage()
 {
-  const double t0 = platform::walltime();
-  velocity_stage_work();
-  stage_time += platform::walltime() - t0;
-}
-
-void FixLubricateSplit::velocity_stage_work()
-{
+  ScopedTimer timer(stage_time);
   steps++;
   std::fill(prescribed_force.begin(), prescribed_force.end(), 0.0);
-  find_pairs(sc_used, true);
-  n_lubricated = (int) pairs.size();
+  // the positions are those of the last body_forces() (end of the previous
+  // step, or setup): reuse its pairs
+  if (search_step != update->ntimestep - 1) find_pairs();
+  lubricated.clear();
+  for (const auto &p : pairs)
+    if (p.gap < sc_used) {
+      NearPair q = p;
+      const double rb = rigid->is_plane_wall(p.b) ? -1.0 : rigid->radius_of(p.b);
+      q.c = SqueezeResistance::correction(dim, eta_used, rigid->radius_of(p.a), rb, p.gap, sc_used);
+      lubricated.push_back(q);
+    }
+  n_lubricated = (int) lubricated.size();
   last_sweeps = 0;
   last_residual = 0.0;
-  if (pairs.empty()) return;
+  if (lubricated.empty()) return;
 
   const int nbody = rigid->body_count();
   double **v = rigid->body_velocity();
@@ -391,7 +391,7 @@ void FixLubricateSplit::solve_implicit(int nsweep, std::vector<double> &v, std::
   std::fill(j.begin(), j.end(), 0.0);
   const double dts = update->dt / nsweep;
   for (int s = 0; s < nsweep; s++)
-    for (const auto &p : pairs) {
+    for (const auto &p : lubricated) {
       const double impulse = SDPD::implicit_squeeze(p.c * dts, p.e, &v[3 * p.a], &inv_mass[3 * p.a],
                                                     &v[3 * p.b], &inv_mass[3 * p.b]);
       accumulate_prescribed(p, impulse, j);
@@ -403,15 +403,15 @@ void FixLubricateSplit::solve_explicit(int nsub, std::vector<double> &v, std::ve
 {
   v = v_start;
   std::fill(j.begin(), j.end(), 0.0);
-  explicit_impulse.resize(pairs.size());
+  explicit_impulse.resize(lubricated.size());
   const double dts = update->dt / nsub;
   for (int s = 0; s < nsub; s++) {
-    for (size_t k = 0; k < pairs.size(); k++) {
-      const auto &p = pairs[k];
+    for (size_t k = 0; k < lubricated.size(); k++) {
+      const auto &p = lubricated[k];
       explicit_impulse[k] = SDPD::explicit_squeeze(p.c * dts, p.e, &v[3 * p.a], &v[3 * p.b]);
     }
-    for (size_t k = 0; k < pairs.size(); k++) {
-      const auto &p = pairs[k];
+    for (size_t k = 0; k < lubricated.size(); k++) {
+      const auto &p = lubricated[k];
       const double impulse = explicit_impulse[k];
       for (int d = 0; d < 3; d++) {
         v[3 * p.a + d] += impulse * inv_mass[3 * p.a + d] * p.e[d];
@@ -443,14 +443,8 @@ double FixLubricateSplit::relative_change(const std::vector<double> &fine,
 
 void FixLubricateSplit::body_forces()
 {
-  const double t0 = platform::walltime();
-  body_forces_work();
-  stage_time += platform::walltime() - t0;
-}
-
-void FixLubricateSplit::body_forces_work()
-{
-  find_pairs(MAX(sc_used, rep_cut), false);
+  ScopedTimer timer(stage_time);
+  find_pairs();
   double **fcm = rigid->body_force();
   n_repelling = 0;
   if (f0 > 0.0) {
@@ -511,6 +505,6 @@ void FixLubricateSplit::restart(char *buf)
 
 double FixLubricateSplit::memory_usage()
 {
-  return (double) (pairs.capacity() * sizeof(NearPair)) +
+  return (double) ((pairs.capacity() + lubricated.capacity()) * sizeof(NearPair)) +
       (double) (10 * v_start.size() + explicit_impulse.capacity()) * sizeof(double);
 }

@@ -68,7 +68,9 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   double radius_max;
 
   int sweep_exp;    // current m: 2^m sweeps
-  std::vector<NearPair> pairs;
+  std::vector<NearPair> pairs;         // within the search range (last find_pairs)
+  std::vector<NearPair> lubricated;    // gap < s_c, with their coefficients
+  bigint search_step = -1;             // step of the last find_pairs
   std::vector<double> v_start, v_fine, v_coarse, v_trial;     // 3 per body
   std::vector<double> j_fine, j_coarse, j_trial;              // impulses on prescribed bodies
   std::vector<double> prescribed_force;                       // lubrication on prescribed bodies
@@ -81,9 +83,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   double stage_time;    // wall time in this fix during the run
   bool warned_max;
 
-  void velocity_stage_work();
-  void body_forces_work();
-  void find_pairs(double range, bool lubrication);
+  void find_pairs();
   void solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j);
   void solve_explicit(int nsub, std::vector<double> &v, std::vector<double> &j);
   void accumulate_prescribed(const NearPair &p, double impulse, std::vector<double> &j) const;

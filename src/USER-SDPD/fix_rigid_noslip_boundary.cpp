@@ -335,6 +335,27 @@ void FixRigidNoslipBoundary::setup(int vflag)
   if (stage) stage->body_forces();
 }
 
+double FixRigidNoslipBoundary::wall_distance(int ib, const double *p, double n[3]) const
+{
+  double off[3];
+  wall_plane(ib, n, off);
+  double dist = 0.0;
+  for (int d = 0; d < 3; d++) dist += (p[d] - xcm[ib][d] - off[d]) * n[d];
+  return dist;
+}
+
+SDPD::PeriodicBox FixRigidNoslipBoundary::periodic_box() const
+{
+  SDPD::PeriodicBox box;
+  box.dim = domain->dimension;
+  for (int d = 0; d < 3; d++) {
+    box.lo[d] = domain->boxlo[d];
+    box.len[d] = domain->prd[d];
+    box.periodic[d] = domain->periodicity[d] != 0;
+  }
+  return box;
+}
+
 /* ----------------------------------------------------------------------
    per-atom boundary data of owned atoms, then to the ghosts
 ------------------------------------------------------------------------- */
@@ -475,12 +496,9 @@ void FixRigidNoslipBoundary::check_setup()
     for (int j = i; j <= atom->ntypes; j++) cutmax = MAX(cutmax, cut ? cut[i][j] : 0.0);
 
   auto surface_distance = [&](int ib, const double *p) {
+    double n[3];
+    if (is_wall[ib]) return wall_distance(ib, p, n);
     double d[3] = {p[0] - xcm[ib][0], p[1] - xcm[ib][1], p[2] - xcm[ib][2]};
-    if (is_wall[ib]) {
-      double n[3], off[3];
-      wall_plane(ib, n, off);
-      return (d[0] - off[0]) * n[0] + (d[1] - off[1]) * n[1] + (d[2] - off[2]) * n[2];
-    }
     domain->minimum_image(d);
     return std::sqrt(MathExtra::lensq3(d)) - body_radius[ib];
   };

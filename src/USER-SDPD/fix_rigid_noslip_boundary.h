@@ -16,6 +16,7 @@ FixStyle(rigid/noslip-boundary,FixRigidNoslipBoundary);
 #define LMP_FIX_RIGID_NOSLIP_BOUNDARY_H
 
 #include "fix_rigid.h"
+#include "sdpd_body_pairs.h"
 
 #include <string>
 #include <vector>
@@ -72,6 +73,10 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   bool is_plane_wall(int ib) const { return is_wall[ib] != 0; }
   bool is_general_shape() const { return shape == SHAPE_GENERAL; }
   void wall_plane(int ib, double n[3], double off[3]) const;
+  // signed distance of point p from the surface of wall ib (> 0 in the fluid); n = its normal
+  double wall_distance(int ib, const double *p, double n[3]) const;
+  // the simulation box for the pair search between body centres
+  SDPD::PeriodicBox periodic_box() const;
   tagint body_id(int ib) const { return body2mol ? body2mol[ib] : ib + 1; }
   const int *atom_body() const { return body; }
 
