@@ -198,7 +198,7 @@ set_tests_properties(fix:centers PROPERTIES PASS_REGULAR_EXPRESSION "centers: .*
 
 # ---- pair sdpd/quintic bb yes: boundary particles of different solids interact
 add_test(NAME pair:bb
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bb.sh $<TARGET_FILE:lmp> ${INPUTS}
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bb.sh ${SDPD_DIR} $<TARGET_FILE:lmp> ${INPUTS}
                  ${CMAKE_CURRENT_BINARY_DIR}/bb)
 set_tests_properties(pair:bb PROPERTIES PASS_REGULAR_EXPRESSION "bb: .* \\(PASS\\)")
 

@@ -10,6 +10,8 @@ import sys
 import numpy as np
 
 TOP, LMP, INPUTS, WORK = sys.argv[1:5]
+sys.path.insert(0, os.path.join(TOP, "tools"))
+from sdpdtools.lammps import thermo_blocks  # noqa: E402
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 failed = 0
 
@@ -31,9 +33,8 @@ def run(name, data, nprocs, extra):
     cmd += [LMP, "-in", os.path.join(INPUTS, "in.hydrocluster"), "-log", "log", "-screen", "none",
             "-var", "data", data] + extra
     subprocess.run(cmd, cwd=wd, check=True)
-    log = open(os.path.join(wd, "log")).read().splitlines()
-    k = max(i for i, l in enumerate(log) if l.split()[:1] == ["Step"])
-    vec = [float(v) for v in log[k + 1].split()[1:]]
+    thermo = thermo_blocks(open(os.path.join(wd, "log")).read())[-1]
+    vec = [float(thermo[f"c_hc[{i}]"][0]) for i in range(1, 7)]
     pn = {}
     for line in open(os.path.join(wd, "pn.dat")):
         p = line.split()

@@ -13,29 +13,23 @@ for run in "fixed no" "fixed yes" "free yes"; do
   "$lmp" -in "$inputs/in.polydisperse" -var data data.poly -var mode $1 -var lub $2 \
     -log log.$1.$2 -screen none
 done
-/usr/bin/python3 - <<'PY'
+/usr/bin/python3 - "$top/tools" <<'PY'
 import math
+import sys
 import numpy as np
-def table(path):
-    lines = open(path).read().splitlines()
-    k = max(i for i, l in enumerate(lines) if l.split()[:1] == ["Step"])
-    rows = []
-    for l in lines[k + 1:]:
-        p = l.split()
-        if not p or not p[0].isdigit():
-            break
-        rows.append([float(x) for x in p])
-    return np.array(rows)
-no, yes, free = table("log.fixed.no"), table("log.fixed.yes"), table("log.free.yes")
+sys.path.insert(0, sys.argv[1])
+from sdpdtools.lammps import thermo_blocks
+no, yes, free = (thermo_blocks(open(f"log.{run}").read())[-1] for run in ("fixed.no", "fixed.yes", "free.yes"))
 # the lubrication impulse of the last step is taken at its start: gap + 2 V dt
-gap, V, eta, a1, a2, sc = yes[-1, 1] + 2 * 0.05 * 0.0005, 0.05, 1.0, 1.0, 1.5, 0.225
+gap, V, eta, a1, a2, sc = yes["v_gap"][-1] + 2 * 0.05 * 0.0005, 0.05, 1.0, 1.0, 1.5, 0.225
 R = a1 * a2 / (a1 + a2)
 C = lambda s: 0.5 * eta * (3 * math.pi * math.sqrt(2) / 4 * (4 * R / s) ** 1.5 +
                            231 * math.pi * math.sqrt(2) / 80 * (4 * R / s) ** 0.5)
 expect = -(C(gap) - C(sc)) * 2 * V           # on disk 1, approaching at relative speed 2V
-extra = yes[-1, 2] - no[-1, 2]
+extra = yes["v_F1"][-1] - no["v_F1"][-1]
 err = abs(extra - expect) / abs(expect)
-drift = max(np.max(np.abs(free[:, c] - free[0, c])) for c in (3, 4)) / math.hypot(free[0, 3], free[0, 4])
+drift = (max(np.max(np.abs(free[c] - free[c][0])) for c in ("v_px", "v_py"))
+         / math.hypot(free["v_px"][0], free["v_py"][0]))
 ok = err < 1e-6 and drift < 1e-12
 print(f"polydisperse: lubrication force on disk 1 {extra:.8g} vs reduced-radius formula {expect:.8g} "
       f"(gap {gap:.4g}, rel. error {err:.2g}); momentum drift {drift:.2g} ({'PASS' if ok else 'FAIL'})")

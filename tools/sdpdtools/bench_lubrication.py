@@ -15,7 +15,7 @@ import os
 import re
 import subprocess
 
-from .lammps import TOP, run
+from .lammps import TOP, run, thermo_blocks
 
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 CONFINED = os.path.join(TOP, "examples", "shear_thickening", "in.shear")
@@ -51,11 +51,7 @@ def loop_seconds(log):
 
 
 def last_thermo(log, column):
-    lines = log.splitlines()
-    k = max(i for i, l in enumerate(lines) if l.split()[:1] == ["Step"])
-    cols = lines[k].split()
-    rows = [l.split() for l in lines[k + 1:] if l.split() and l.split()[0].isdigit()]
-    return float(rows[-1][cols.index(column)])
+    return float(thermo_blocks(log)[-1][column][-1])
 
 
 def scaling(work, count, steps=50):

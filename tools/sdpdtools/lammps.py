@@ -96,3 +96,18 @@ def read_dump_sorted(path):
     data = np.array([[float(x) for x in l.split()] for l in blk[9:9 + n]])
     data = data[np.argsort(data[:, header.index("id")])]
     return data[:, header.index("id")], data[:, [header.index(c) for c in (("xu", "yu", "zu") if "xu" in header else ("x", "y", "z"))]]
+
+
+def rank_invariance(script, work, variables, nprocs_list=(1, 2, 4)):
+    """Run one input on several rank counts (each in work/npN); return the logs and
+    the largest difference of the final.dump positions from the first run."""
+    logs, ref, worst = [], None, 0.0
+    for nprocs in nprocs_list:
+        wd = os.path.join(work, f"np{nprocs}")
+        logs.append(run(script, wd, variables, nprocs=nprocs))
+        _, xyz = read_dump_sorted(os.path.join(wd, "final.dump"))
+        if ref is None:
+            ref = xyz
+        else:
+            worst = max(worst, float(np.max(np.abs(xyz - ref))))
+    return logs, ref, worst

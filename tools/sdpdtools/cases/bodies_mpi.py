@@ -4,9 +4,7 @@ fluid trajectories to 1e-10 after 1000 steps."""
 import os
 import subprocess
 
-import numpy as np
-
-from ..lammps import TOP, run, read_dump_sorted
+from ..lammps import TOP, rank_invariance
 
 NAME = "bodies_mpi"
 SUMMARY = "4 disks in a periodic fluid on 1/2/4 ranks: same trajectories to 1e-10 after 1000 steps"
@@ -20,15 +18,7 @@ def check(work, v, case, nrun):
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", "8", "8", "--dx", "0.1",
                     "--rc", "0.45", "--radius", "1", "--count", "4", "--gap", "0.5", "--seed", "11",
                     "-o", data], check=True, capture_output=True)
-    ref, worst = None, 0.0
-    for nprocs in (1, 2, 4):
-        wd = os.path.join(work, f"np{nprocs}")
-        run(SCRIPT, wd, dict(data=data, nrun=nrun), nprocs=nprocs)
-        _, xyz = read_dump_sorted(os.path.join(wd, "final.dump"))
-        if ref is None:
-            ref = xyz
-        else:
-            worst = max(worst, float(np.max(np.abs(xyz - ref))))
+    _, _, worst = rank_invariance(SCRIPT, work, dict(data=data, nrun=nrun))
     v.check_abs(case, worst, 1e-10,
                 what=f"max position difference 1/2/4 ranks after {nrun} steps (fluid and 4 disks)")
 

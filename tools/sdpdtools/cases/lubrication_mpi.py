@@ -9,7 +9,7 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, run, read_dump_sorted, thermo_blocks
+from ..lammps import TOP, rank_invariance, read_dump_sorted, run, thermo_blocks
 
 NAME = "lubrication_mpi"
 SUMMARY = "lubricate/split: momentum to round-off, 1/2/4 ranks identical, implicit = explicit"
@@ -23,19 +23,13 @@ def check(work, v, case, nrun):
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", "8", "8", "--dx", "0.1",
                     "--rc", "0.45", "--radius", "1", "--count", "8", "--gap", "0.05", "--seed", "3",
                     "-o", data], check=True, capture_output=True)
-    ref, worst, drift, sweeps = None, 0.0, 0.0, 0.0
-    for nprocs in (1, 2, 4):
-        wd = os.path.join(work, f"np{nprocs}")
-        log = run(SCRIPT, wd, dict(data=data, nrun=nrun), nprocs=nprocs)
+    logs, ref, worst = rank_invariance(SCRIPT, work, dict(data=data, nrun=nrun))
+    drift, sweeps = 0.0, 0.0
+    for log in logs:
         t = thermo_blocks(log)[-1]
         for p in ("v_px", "v_py"):
             drift = max(drift, float(np.max(np.abs(t[p] - t[p][0]))) / abs(t[p][0]))
         sweeps = t["f_lub[1]"][-1]
-        _, xyz = read_dump_sorted(os.path.join(wd, "final.dump"))
-        if ref is None:
-            ref = xyz
-        else:
-            worst = max(worst, float(np.max(np.abs(xyz - ref))))
     v.check_abs(case, drift, 1e-12, what=f"relative momentum drift over {nrun} steps "
                 f"(mean sweep count {sweeps:.3g})")
     v.check_abs(case, worst, 1e-10,
