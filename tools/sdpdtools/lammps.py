@@ -70,17 +70,32 @@ def thermo_blocks(logtext):
     return blocks
 
 
-def read_fix_ave_time(path):
-    """Rows of a fix ave/time file (comment lines skipped) as a 2-D array."""
+class BadInput(ValueError):
+    """A LAMMPS output file that is missing or malformed."""
+
+
+def read_rows(path):
+    """Numeric rows of a LAMMPS output file (fix ave/time, ave/chunk, print), comment
+    and blank lines skipped; a clear error for a missing file or a bad line."""
+    if not os.path.exists(path):
+        raise BadInput(f"{path}: no such file")
     rows = []
     with open(path) as f:
-        for line in f:
+        for k, line in enumerate(f, 1):
             if line.startswith("#") or not line.strip():
                 continue
-            rows.append([float(x) for x in line.split()])
+            try:
+                rows.append([float(x) for x in line.split()])
+            except ValueError:
+                raise BadInput(f"{path}:{k}: not numbers: {line.strip()[:60]}")
     if not rows:
-        raise ValueError(f"{path}: no data rows")
-    return np.array(rows)
+        raise BadInput(f"{path}: no data rows")
+    return rows
+
+
+def read_fix_ave_time(path):
+    """Rows of a fix ave/time file as a 2-D array."""
+    return np.array(read_rows(path))
 
 
 def read_dump_sorted(path):

@@ -6,33 +6,13 @@ import os
 
 import numpy as np
 
-
-class BadInput(ValueError):
-    pass
-
-
-def read_rows(path, ncols_min):
-    if not os.path.exists(path):
-        raise BadInput(f"{path}: no such file")
-    rows = []
-    with open(path) as f:
-        for k, line in enumerate(f, 1):
-            if line.startswith("#") or not line.strip():
-                continue
-            try:
-                vals = [float(x) for x in line.split()]
-            except ValueError:
-                raise BadInput(f"{path}:{k}: not numbers: {line.strip()[:60]}")
-            rows.append(vals)
-    if not rows:
-        raise BadInput(f"{path}: no data rows")
-    return rows
+from .lammps import BadInput, read_rows
 
 
 def read_stress(path):
     """stress.dat of in.shear: columns step strain sigma sweeps min_gap largest spanning
     n_avg w_avg (the cluster columns may be absent in older files)."""
-    rows = [r for r in read_rows(path, 3)]
+    rows = read_rows(path)
     width = min(len(r) for r in rows)
     if width < 5:
         raise BadInput(f"{path}: expected at least 5 columns (step strain sigma sweeps min_gap), got {width}")
@@ -42,7 +22,7 @@ def read_stress(path):
 def read_chunks(path):
     """Last block of a fix ave/chunk file with one value: array of (coord, count, value)."""
     blocks, block = [], None
-    for r in read_rows(path, 3):
+    for r in read_rows(path):
         if len(r) == 3:
             block = []
             blocks.append(block)
@@ -58,7 +38,7 @@ def read_chunks(path):
 def read_vector_blocks(path):
     """Blocks of a fix ave/time mode vector file: list of (step, array of rows)."""
     out, current, left = [], None, 0
-    for r in read_rows(path, 2):
+    for r in read_rows(path):
         if left == 0:
             if len(r) != 2:
                 raise BadInput(f"{path}: expected a 'step rows' header line, got {r}")
