@@ -11,7 +11,7 @@ import numpy as np
 
 TOP, LMP, INPUTS, WORK = sys.argv[1:5]
 sys.path.insert(0, os.path.join(TOP, "tools"))
-from sdpdtools.lammps import thermo_blocks  # noqa: E402
+from sdpdtools.lammps import mpirun_prefix, thermo_blocks  # noqa: E402
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 failed = 0
 
@@ -29,8 +29,7 @@ def build(name, box, centres, walls=False):
 def run(name, data, nprocs, extra):
     wd = os.path.join(WORK, f"{name}-np{nprocs}")
     os.makedirs(wd, exist_ok=True)
-    cmd = ([] if nprocs == 1 else ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)])
-    cmd += [LMP, "-in", os.path.join(INPUTS, "in.hydrocluster"), "-log", "log", "-screen", "none",
+    cmd = mpirun_prefix(nprocs) + [LMP, "-in", os.path.join(INPUTS, "in.hydrocluster"), "-log", "log", "-screen", "none",
             "-var", "data", data] + extra
     subprocess.run(cmd, cwd=wd, check=True)
     thermo = thermo_blocks(open(os.path.join(wd, "log")).read())[-1]
@@ -103,8 +102,7 @@ pts = np.array(chain + ring + pair + lone)
 for nprocs in (1, 4):
     wd = os.path.join(WORK, f"sq-np{nprocs}")
     os.makedirs(wd, exist_ok=True)
-    cmd = ([] if nprocs == 1 else ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)])
-    subprocess.run(cmd + [LMP, "-in", os.path.join(INPUTS, "in.hydrocluster"), "-log", "log", "-screen",
+    subprocess.run(mpirun_prefix(nprocs) + [LMP, "-in", os.path.join(INPUTS, "in.hydrocluster"), "-log", "log", "-screen",
                           "none", "-var", "data", os.path.join(WORK, "data.periodic"), "-var", "hcargs",
                           f"sq {M}"], cwd=wd, check=True)
     rows = []

@@ -187,9 +187,10 @@ void ComputeHydrocluster::cluster()
   for (int ib : solids) rmax = MAX(rmax, radius[ib]);
   SDPD::DisjointSets sets(nsolid);
   const double range = gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax;
-  SDPD::for_each_near_pair(rigid->periodic_box(), solids, x, radius, range, [&](int a, int b, const double *, double gap) {
-    if (gap < threshold(a, b)) sets.unite(index[a], index[b]);
-  });
+  SDPD::for_each_near_pair(rigid->periodic_box(), solids, x, radius, range,
+                           [&](int a, int b, const double *, double gap) {
+                             if (gap < threshold(a, b)) sets.unite(index[a], index[b]);
+                           });
 
   // wall contacts: a bit per wall index (up to 32 walls) on each cluster root
   std::vector<unsigned> touches(nsolid, 0u);

@@ -66,19 +66,6 @@ inline double cic_window_sq(int dim, const int nk[3], int m)
   return w * w;
 }
 
-// exact S(k) by direct summation (reference for the tests)
-inline double structure_factor_direct(int dim, const double k[3], const std::vector<const double *> &points)
-{
-  double re = 0.0, im = 0.0;
-  for (const double *p : points) {
-    double phase = 0.0;
-    for (int d = 0; d < dim; d++) phase += k[d] * p[d];
-    re += std::cos(phase);
-    im -= std::sin(phase);
-  }
-  return points.empty() ? 0.0 : (re * re + im * im) / points.size();
-}
-
 }    // namespace SDPD
 
 #endif
