@@ -198,18 +198,24 @@ void FixRigidNoslipBoundary::init()
   checked = true;
 }
 
-double FixRigidNoslipBoundary::solid_density(int ibody) const
+std::vector<double> FixRigidNoslipBoundary::solid_densities() const
 {
-  if (density > 0.0) return density;
-  // the pair's rho0 of the type of the body's particles
+  if (density > 0.0) return std::vector<double>(nbody, density);
+  // the pair's rho0 of the type of each body's particles: one pass over the atoms
   int dim;
   auto *rho0 = (double *) force->pair->extract("rho0", dim);
-  int type_local = 0, type_body = 0;
+  std::vector<int> type_local(nbody, 0), type_body(nbody, 0);
   for (int i = 0; i < atom->nlocal; i++)
-    if (body[i] == ibody) type_local = MAX(type_local, atom->type[i]);
-  MPI_Allreduce(&type_local, &type_body, 1, MPI_INT, MPI_MAX, world);
-  if (!rho0 || type_body < 1) error->all(FLERR, "Fix {}: cannot find rho0 of body {}", STYLE, ibody + 1);
-  return rho0[type_body];
+    if (body[i] >= 0) type_local[body[i]] = MAX(type_local[body[i]], atom->type[i]);
+  MPI_Allreduce(type_local.data(), type_body.data(), nbody, MPI_INT, MPI_MAX, world);
+  std::vector<double> rho(nbody, 0.0);
+  for (int ib = 0; ib < nbody; ib++) {
+    if (is_wall[ib]) continue;
+    if (!rho0 || type_body[ib] < 1)
+      error->all(FLERR, "Fix {}: cannot find rho0 of body {}", STYLE, ib + 1);
+    rho[ib] = rho0[type_body[ib]];
+  }
+  return rho;
 }
 
 /* ----------------------------------------------------------------------
@@ -231,6 +237,7 @@ void FixRigidNoslipBoundary::full_solid_mass_and_inertia()
     for (int ib = 0; ib < nbody; ib++) body_radius[ib] = radius;
   }
 
+  const std::vector<double> density_of = solid_densities();
   for (int ib = 0; ib < nbody; ib++) {
     // walls, and general shapes (mass and inertia from fix rigid: its atoms or infile)
     if (is_wall[ib] || shape == SHAPE_GENERAL) {
@@ -243,7 +250,7 @@ void FixRigidNoslipBoundary::full_solid_mass_and_inertia()
     }
     const double a = body_radius[ib];
     if (a <= 0.0) error->all(FLERR, "Fix {}: body {} has no radius > 0", STYLE, ib + 1);
-    const double rho = solid_density(ib);
+    const double rho = density_of[ib];
     double mass, idiag[3];
     if (domain->dimension == 2) {
       // disk: M a^2/2 about the principal axis along z, M a^2/4 in the plane

@@ -115,7 +115,7 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   void set_wall_geometry();
   void fill_boundary_data();
   void check_setup();
-  double solid_density(int ibody) const;
+  std::vector<double> solid_densities() const;
 };
 
 }    // namespace LAMMPS_NS
