@@ -110,3 +110,20 @@ TEST(QuinticKernel, FastQuotientAgreesWithExact)
                 1e-13 * std::fabs(QuinticKernel::dw_over_q(q)) / q + 1e-13)
         << "q = " << q;
 }
+
+TEST(QuinticKernel, FusedValueAndDerivativeAreBitwiseTheSame)
+{
+  // the density pass evaluates both at once and hands w' to the force pass; the
+  // forces must not depend on which function rounded them
+  for (double q = 0.0; q < 3.0; q += 0.00731) {
+    double wq, dwq;
+    QuinticKernel::w_dw(q, wq, dwq);
+    EXPECT_EQ(wq, QuinticKernel::w(q)) << "q = " << q;
+    EXPECT_EQ(dwq, QuinticKernel::dw(q)) << "q = " << q;
+  }
+  // the density pass clamps q to the support beyond the cutoff: exactly zero there
+  double wq, dwq;
+  QuinticKernel::w_dw(QuinticKernel::support, wq, dwq);
+  EXPECT_EQ(wq, 0.0);
+  EXPECT_EQ(dwq, 0.0);
+}

@@ -133,13 +133,15 @@ void PairSDPDQuintic::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   pass 1: number density by summation, self term included
+   pass 1: number density by summation, self term included; also stores the
+   pairs inside the cutoff with F = -W'/r and 1/r for the force pass
 ------------------------------------------------------------------------- */
 
 void PairSDPDQuintic::compute_density()
 {
   const double *const *const x = atom->x;
   const int *const type = atom->type;
+  const tagint *const tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
@@ -153,6 +155,8 @@ void PairSDPDQuintic::compute_density()
   int **firstneigh = list->firstneigh;
   const double w0 = QuinticKernel::w(0.0);
 
+  pair_first.resize(inum + 1);
+  int npair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -163,19 +167,47 @@ void PairSDPDQuintic::compute_density()
     const double *const cutsqi = cutsq[itype];
     double di = krow[itype].wnorm * w0;
 
+    pair_first[ii] = npair;
+    if ((int) pair_j.size() < npair + jnum) {
+      const size_t grown = 2 * size_t(npair + jnum);
+      pair_j.resize(grown);
+      pair_F.resize(grown);
+      pair_inv_r.resize(grown);
+    }
+    int *const pj = pair_j.data();
+    double *const pF = pair_F.data();
+    double *const pir = pair_inv_r.data();
+
+    // branch-free over the skin: every neighbour is evaluated (q clamped to the
+    // support, where w = w' = 0) and written, the count advances only inside
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const int jtype = type[j];
-      if (rsq >= cutsqi[jtype]) continue;
+      if (rsq == 0.0)
+        error->one(FLERR, "Pair style sdpd/quintic: atoms {} and {} are at the same position",
+                   tag[i], tag[j]);
+      const double inside = rsq < cutsqi[jtype] ? 1.0 : 0.0;
       const QuinticKernel &k = krow[jtype];
-      const double wij = k.wnorm * QuinticKernel::w(std::sqrt(rsq) * k.inv_h);
+      const double r = std::sqrt(rsq);
+      const double inv_r = 1.0 / r;
+      double wq, dwq;
+      const double q = r * k.inv_h;
+      // min without a libm call: x < y ? x : y is the minsd instruction
+      QuinticKernel::w_dw(q < QuinticKernel::support ? q : QuinticKernel::support, wq, dwq);
+      const double wij = inside * k.wnorm * wq;
       di += wij;
       if (newton_pair || j < nlocal) numdens[j] += wij;
+      // F = -W'/r = -fnorm w'(q)/q with 1/q = h/r
+      pj[npair] = j;
+      pF[npair] = -k.fnorm * dwq * k.h * inv_r;
+      pir[npair] = inv_r;
+      npair += rsq < cutsqi[jtype];
     }
     numdens[i] += di;
   }
+  pair_first[inum] = npair;
 
   comm_mode = COMM_DENSITY;
   if (newton_pair) comm->reverse_comm(this, 1);
@@ -214,7 +246,6 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
   double *const *const f = atom->f;
-  const int *const type = atom->type;
   const tagint *const tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
@@ -228,53 +259,44 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
 
   const int inum = list->inum;
   const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const int *const pj = pair_j.data();
+  const double *const pF = pair_F.data();
+  const double *const pir = pair_inv_r.data();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const double pti = pterm[i], idi = invd2[i];
-    const QuinticKernel *const krow = kernel_row(itype);
-    const double *const cutsqi = cutsq[itype];
-    const int *jlist = firstneigh[i];
-    int jnum = numneigh[i];
+    const int first = pair_first[ii], npairs = pair_first[ii + 1] - first;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
 
     // form B at T > 0: draw the Gaussians of all pairs of i in one vectorised
     // batch, separate from the force arithmetic
     if (FORM == VISCOUS_B && THERMAL) {
-      jnum = pairs_in_cutoff(i, jlist, jnum);
-      jlist = pair_j.data();
-      SDPD::first_bits_batch(useed, uint64_t(step), tag[i], pair_tag.data(), jnum,
+      if ((int) pair_tag.size() < npairs) {
+        pair_tag.resize(npairs);
+        pair_bits.resize(npairs);
+        pair_theta.resize(npairs);
+      }
+      for (int n = 0; n < npairs; n++) pair_tag[n] = tag[pj[first + n]];
+      SDPD::first_bits_batch(useed, uint64_t(step), tag[i], pair_tag.data(), npairs,
                              pair_bits.data());
-      for (int k = 0; k < jnum; k++)
-        pair_theta[k] =
-            SDPD::PairStream::first_gaussian(zig, pair_bits[k], useed, step, tag[i], pair_tag[k]);
+      for (int n = 0; n < npairs; n++)
+        pair_theta[n] =
+            SDPD::PairStream::first_gaussian(zig, pair_bits[n], useed, step, tag[i], pair_tag[n]);
     }
 
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+    for (int jj = 0; jj < npairs; jj++) {
+      const int j = pj[first + jj];
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const int jtype = type[j];
-      if (rsq >= cutsqi[jtype]) continue;
-      if (rsq == 0.0)
-        error->one(FLERR, "Pair style sdpd/quintic: atoms {} and {} are at the same position",
-                   tag[i], tag[j]);
 
       // particles of one solid never interact, of different solids only with bb
       // (the paper's BB model); skip before any arithmetic (most pairs in dense
       // suspensions)
       if (SOLIDS && solid[i] >= 0 && solid[j] >= 0 && (!bb_pairs || solid[i] == solid[j])) continue;
 
-      const QuinticKernel &k = krow[jtype];
-      const double r = std::sqrt(rsq);
-      const double inv_r = 1.0 / r;
-      // F = -W'/r = -fnorm w'(q)/q with 1/q = h/r (one division per pair)
-      const double Fij = -k.fnorm * QuinticKernel::dw(r * k.inv_h) * k.h * inv_r;
+      const double Fij = pF[first + jj], inv_r = pir[first + jj];
       const double sF = (idi + invd2[j]) * Fij;
       double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
       double pt_i = pti, pt_j = pterm[j];
@@ -340,35 +362,6 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
     f[i][1] += fyi;
     f[i][2] += fzi;
   }
-}
-
-/* ----------------------------------------------------------------------
-   neighbours of i inside the cutoff into pair_j / pair_tag; returns their number
-------------------------------------------------------------------------- */
-
-int PairSDPDQuintic::pairs_in_cutoff(int i, const int *jlist, int jnum)
-{
-  const double *const *const x = atom->x;
-  const int *const type = atom->type;
-  const tagint *const tag = atom->tag;
-  if ((int) pair_j.size() < jnum) {
-    pair_j.resize(jnum);
-    pair_tag.resize(jnum);
-    pair_bits.resize(jnum);
-    pair_theta.resize(jnum);
-  }
-  const double *const cutsqi = cutsq[type[i]];
-  const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-  int n = 0;
-  for (int jj = 0; jj < jnum; jj++) {
-    const int j = jlist[jj] & NEIGHMASK;
-    const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-    if (dx * dx + dy * dy + dz * dz < cutsqi[type[j]]) {
-      pair_j[n] = j;
-      pair_tag[n++] = tag[j];
-    }
-  }
-  return n;
 }
 
 /* ----------------------------------------------------------------------
@@ -811,5 +804,7 @@ double PairSDPDQuintic::memory_usage()
 {
   double bytes = Pair::memory_usage();
   bytes += 5.0 * nmax * sizeof(double) + 3.0 * nmax * sizeof(double);
+  bytes += (double) pair_first.capacity() * sizeof(int);
+  bytes += (double) pair_j.capacity() * (sizeof(int) + 2 * sizeof(double));
   return bytes;
 }

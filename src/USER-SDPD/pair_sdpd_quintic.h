@@ -88,8 +88,16 @@ class PairSDPDQuintic : public Pair {
   double *invd2;       // 1 / d_i^2
   double **fcheck;     // pair forces gathered for the acceleration check
 
-  // per-i scratch of the thermal form-B loop: neighbours inside the cutoff
+  // the pairs inside the cutoff, found by the density pass and reused by the
+  // force pass at the same positions (no second sqrt, division, kernel or
+  // cutoff test): for the ii-th owned atom of the list the range
+  // [pair_first[ii], pair_first[ii + 1]) of j, F = -W'(r)/r and 1/r
+  std::vector<int> pair_first;
   std::vector<int> pair_j;
+  std::vector<double> pair_F;
+  std::vector<double> pair_inv_r;
+
+  // per-i scratch of the thermal form-B loop
   std::vector<tagint> pair_tag;
   std::vector<uint64_t> pair_bits;
   std::vector<double> pair_theta;
@@ -102,7 +110,6 @@ class PairSDPDQuintic : public Pair {
   void compute_density();
   void update_eos_terms(int nall);
   template <int FORM, int THERMAL, int SOLIDS> void compute_forces();
-  int pairs_in_cutoff(int i, const int *jlist, int jnum);
   void check_acceleration();
   double thermal_energy() const;
   const SDPD::QuinticKernel *kernel_row(int itype) const;    // kernels of (itype, *)

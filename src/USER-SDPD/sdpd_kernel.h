@@ -40,6 +40,16 @@ struct QuinticKernel {
     return -5.0 * (a2 * a2 - 6.0 * b2 * b2 + 15.0 * c2 * c2);
   }
 
+  // w(q) and w'(q) together (the density pass needs both; they share the
+  // powers), rounded exactly as w() and dw()
+  static inline void w_dw(double q, double &wq, double &dwq)
+  {
+    const double a = 3.0 - q, b = positive(2.0 - q), c = positive(1.0 - q);
+    const double a2 = a * a, b2 = b * b, c2 = c * c;
+    wq = a2 * a2 * a - 6.0 * b2 * b2 * b + 15.0 * c2 * c2 * c;
+    dwq = -5.0 * (a2 * a2 - 6.0 * b2 * b2 + 15.0 * c2 * c2);
+  }
+
   // w'(q)/q, finite at q = 0 (the inner piece is expanded to avoid 0/0);
   // the pair loops use dw(q)/q instead, which loses only ~1e-15/q relative
   static inline double dw_over_q(double q)
