@@ -190,6 +190,11 @@ add_test(NAME tools:shear
                  ${CMAKE_CURRENT_BINARY_DIR}/shear-tools)
 set_tests_properties(tools:shear PROPERTIES PASS_REGULAR_EXPRESSION "shear tools: OK")
 
+# ---- the two-cylinder Stokes reference of validation case M1 (two_disks)
+add_test(NAME tools:stokes2d
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stokes2d.py ${SDPD_DIR}/tools)
+set_tests_properties(tools:stokes2d PROPERTIES PASS_REGULAR_EXPRESSION "stokes2d: OK")
+
 # ---- centre atoms (build_suspension --centers): no effect on the dynamics, on the body centres
 add_test(NAME fix:centers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_centers.sh ${SDPD_DIR} $<TARGET_FILE:lmp> ${INPUTS}

@@ -1,0 +1,159 @@
+"""M1: relative trajectories of two freely suspended disks (radius a = 1) in
+Couette flow, closed and open, against the two-cylinder Stokes trajectories.
+
+The reference is computed here, independently of the SPH model, by multipole
+collocation for two force- and torque-free disks in unbounded simple shear
+(tools/sdpdtools/stokes2d.py; the theory Darabaner, Raasch & Mason (1967)
+compared their experiments with). It has closed orbits: disks started one
+above the other at (0, 2.1 a) circle each other; at (0, 2.3 a) they separate
+for good. Integrated from the simulation's own starting offsets, in strain
+units.
+
+Simulation (reduced from validation.md's 40 x 40 box for this machine):
+20 x 20 box, walls at y = 0, 20 moving at -+1.0575 (the same shear rate
+0.10575), eta = 8.46, c = 50 (Re = 0.0125), dx = 0.2, lubricate/split on
+with the M2 repulsion (negligible at these gaps). dx = 0.1 is not run (16x the
+cost). The walls (10 a from the centre) and the periodic images (20 a) are
+not in the reference.
+
+Checks: the closed orbit crosses the line of the walls' motion (y_rel = 0)
+at the reference's x_rel, and the strain of the crossing; the open
+trajectory leaves with the reference's final offset y_rel (5 %); for both
+the largest distance of the simulated path from the reference path (0.1 a).
+"""
+import math
+import os
+import subprocess
+
+import numpy as np
+
+from ..lammps import TOP, run, read_rows
+from .. import stokes2d
+
+NAME = "two_disks"
+SUMMARY = "M1: two disks in shear, closed and open relative trajectories vs 2D Stokes theory"
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.two_disks")
+BUILDER = os.path.join(TOP, "tools", "build_suspension")
+GAMMADOT = 0.10575
+
+# name: (offset of disk 2 from disk 1 at the start, strains to run)
+TRAJECTORIES = {"closed": ((0.0, 2.1), 14.0), "open": ((-6.0, 0.9), 15.0)}
+
+
+def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1):
+    wd = os.path.join(work, f"{name}_dx{dx:g}")
+    os.makedirs(wd, exist_ok=True)
+    data = os.path.join(wd, "data.two")
+    c = 0.5 * box
+    x1, y1 = c - 0.5 * offset[0], c - 0.5 * offset[1]
+    x2, y2 = c + 0.5 * offset[0], c + 0.5 * offset[1]
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(box), str(box),
+                    "--dx", str(dx), "--rc", str(4.5 * dx), "--radius", "1", "--walls",
+                    "--at", str(x1), str(y1), "--at", str(x2), str(y2), "-o", data],
+                   check=True, capture_output=True)
+    run(SCRIPT, wd, dict(data=data, L=box, dx=dx, gammadot=gammadot, nstrain=nstrain), nprocs=nprocs)
+    return read_centres(os.path.join(wd, "centres.dat"))
+
+
+def read_centres(path):
+    """strain and the relative position c2 - c1 (complex) from centres.dat"""
+    rows = np.array(read_rows(path))
+    return rows[:, 0], (rows[:, 3] - rows[:, 1]) + 1j * (rows[:, 4] - rows[:, 2])
+
+
+def reference(r0, strains):
+    """Stokes relative trajectory from r0 at the given strains (RK4, steps <= 0.05)."""
+    out = [complex(r0)]
+    r = complex(r0)
+    f = lambda z: stokes2d.relative_velocity(z, gammadot=1.0)
+    for s0, s1 in zip(strains[:-1], strains[1:]):
+        n = max(1, int(math.ceil((s1 - s0) / 0.05)))
+        h = (s1 - s0) / n
+        for _ in range(n):
+            k1 = f(r)
+            k2 = f(r + 0.5 * h * k1)
+            k3 = f(r + 0.5 * h * k2)
+            k4 = f(r + h * k3)
+            r += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0
+        out.append(r)
+    return np.array(out)
+
+
+def path_distance(sim, ref):
+    """Largest distance of the simulated points from the reference polyline."""
+    worst = 0.0
+    a, b = ref[:-1], ref[1:]
+    d = b - a
+    for p in sim:
+        t = np.clip(((p - a) * np.conj(d)).real / np.maximum(abs(d) ** 2, 1e-300), 0.0, 1.0)
+        worst = max(worst, float(np.min(abs(p - (a + t * d)))))
+    return worst
+
+
+def crossing(strain, r):
+    """First strain and x_rel where y_rel changes sign (linear interpolation)."""
+    y = r.imag
+    for k in range(1, len(y)):
+        if y[k - 1] > 0 >= y[k]:
+            w = y[k - 1] / (y[k - 1] - y[k])
+            return strain[k - 1] + w * (strain[k] - strain[k - 1]), r[k - 1].real + w * (r[k] - r[k - 1]).real
+    return None, None
+
+
+def compare(v, case, name, strain, r_sim, r_ref):
+    v.check_abs(case, path_distance(r_sim, r_ref), 0.1,
+                what=f"{name} trajectory: largest distance from the Stokes path (units of a)")
+    if name == "closed":
+        s_sim, x_sim = crossing(strain, r_sim)
+        s_ref, x_ref = crossing(strain, r_ref)
+        if s_sim is None or s_ref is None:
+            v.check_abs(case, 1.0, 0.0, what="closed trajectory: no crossing of y_rel = 0 (not closed)")
+            return
+        v.check(case, x_sim, x_ref, 5.0, what="closed trajectory: x_rel/a where it crosses y_rel = 0")
+        v.check(case, s_sim, s_ref, 5.0, what="closed trajectory: strain of that crossing")
+    else:
+        v.check(case, r_sim[-1].imag, r_ref[-1].imag, 5.0,
+                what=f"open trajectory: y_rel/a at x_rel/a = {r_ref[-1].real:.3g} (reference), "
+                     f"{r_sim[-1].real:.3g} (simulation)")
+
+
+def quick(work, v):
+    """The closed orbit for 2 strains in a 10 x 10 box at 4x the shear rate
+    (Re = 0.05): a regression check of the approach, 10 % on the path."""
+    strain, r_sim = simulate(work, "closed", TRAJECTORIES["closed"][0], 2.0, box=10.0,
+                             gammadot=4 * GAMMADOT)
+    r_ref = reference(r_sim[0], strain)
+    v.check(NAME + "-quick", abs(r_sim[-1] - r_sim[0]), abs(r_ref[-1] - r_ref[0]), 10.0,
+            what="closed orbit, displacement of disk 2 relative to disk 1 after 2 strains (small box)")
+
+
+def full(work, v, runs=None):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
+    os.makedirs(out_dir, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(7.0, 4.2))
+    for name, (offset, nstrain) in TRAJECTORIES.items():
+        if runs and name in runs:
+            strain, r_sim = read_centres(runs[name])
+        else:
+            strain, r_sim = simulate(work, name, offset, nstrain)
+        r_ref = reference(r_sim[0], strain)
+        compare(v, NAME, name, strain, r_sim, r_ref)
+        with open(os.path.join(out_dir, f"{name}.dat"), "w") as f:
+            f.write("# strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes reference), units of a\n")
+            for s, p, q in zip(strain, r_sim, r_ref):
+                f.write(f"{s:.5g} {p.real:.6g} {p.imag:.6g} {q.real:.6g} {q.imag:.6g}\n")
+        ax.plot(r_ref.real, r_ref.imag, "k-", lw=1.5)
+        ax.plot(r_sim.real, r_sim.imag, "o", ms=2.5, label=f"{name}: SDPD, dx = 0.2")
+    ax.plot([], [], "k-", label="two-cylinder Stokes flow (collocation)")
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x_rel / a (flow direction)")
+    ax.set_ylabel("y_rel / a")
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "two_disks.png"), dpi=110)
+    plt.close(fig)

@@ -1,0 +1,108 @@
+"""Two force- and torque-free disks in unbounded simple shear u = (gammadot y, 0),
+Stokes flow: the reference for the relative trajectories of validation case M1
+(two_disks), computed independently of the SPH model by multipole collocation.
+
+Every 2D Stokes flow is u + i v = phi(z) - z conj(phi'(z)) + conj(psi(z)) with
+phi, psi analytic (Goursat). The disturbance of disk m is written with
+zeta = (z - c_m)/a as phi_m = sum_{n>=1} A_n zeta^-n, psi_m = sum_{n>=2} B_n zeta^-n:
+no logarithms (no net force), no B_1 (its imaginary part is the rotlet, i.e.
+the torque; its real part a source). The coefficients and the rigid motion
+U_m + i Omega_m (z - c_m) of both disks follow from the no-slip condition at
+collocation points on both surfaces (least squares). A lone disk then rotates at
+-gammadot/2 and is carried with the flow, the checks in check_stokes2d.
+"""
+import numpy as np
+
+
+def _columns(z, c, a, nterms):
+    """Velocity of unit coefficients of one disk's multipoles at points z:
+    one complex column per real unknown (Re A_n, Im A_n, Re B_n, Im B_n)."""
+    zeta = (z - c) / a
+    cz = np.conj(zeta)
+    cols = []
+    for n in range(1, nterms + 1):
+        # phi = A zeta^-n; -z conj(phi') with phi'(z) = -n A zeta^-(n+1) / a,
+        # z = c + a zeta: the c part is absorbed by psi, keep the scaled form
+        t_phi = zeta ** (-n)
+        t_conj = n * zeta * cz ** (-n - 1)
+        cols.append(t_phi + t_conj)              # Re A_n
+        cols.append(1j * t_phi - 1j * t_conj)    # Im A_n
+    for n in range(2, nterms + 1):
+        t_psi = cz ** (-n)
+        cols.append(t_psi)                       # Re B_n
+        cols.append(-1j * t_psi)                 # Im B_n
+    return cols
+
+
+def solve(centres, radii, gammadot=1.0, nterms=40, npoints=None, residual=False):
+    """Rigid velocities of free disks in shear: returns (U, Omega), U complex
+    (ux + i uy) per disk, Omega per disk (counter-clockwise positive); with
+    residual=True also the largest no-slip error on 2000 surface points per disk
+    (between the collocation points), relative to gammadot * radius."""
+    centres = np.asarray(centres, dtype=complex)
+    radii = np.asarray(radii, dtype=float)
+    nd = len(centres)
+    npoints = npoints or 4 * nterms + 8
+    theta = 2 * np.pi * (np.arange(npoints) + 0.5) / npoints
+    per_disk = 4 * nterms - 2
+    nunk = nd * (per_disk + 3)
+    rows, rhs = [], []
+    for k in range(nd):
+        z = centres[k] + radii[k] * np.exp(1j * theta)
+        block = np.zeros((npoints, nunk), dtype=complex)
+        for m in range(nd):
+            cols = _columns(z, centres[m], radii[m], nterms)
+            block[:, m * per_disk:(m + 1) * per_disk] = np.array(cols).T
+        rigid = nd * per_disk + 3 * k
+        block[:, rigid] = -1.0                               # -Ux
+        block[:, rigid + 1] = -1j                            # -i Uy
+        block[:, rigid + 2] = -1j * (z - centres[k])         # -i Omega (z - c)
+        rows.append(block)
+        rhs.append(-gammadot * z.imag + 0j)
+    M = np.vstack(rows)
+    b = np.concatenate(rhs)
+    Mr = np.vstack([M.real, M.imag])
+    br = np.concatenate([b.real, b.imag])
+    sol, *_ = np.linalg.lstsq(Mr, br, rcond=None)
+    rig = sol[nd * per_disk:].reshape(nd, 3)
+    U, Omega = rig[:, 0] + 1j * rig[:, 1], rig[:, 2]
+    if not residual:
+        return U, Omega
+    worst = 0.0
+    for k in range(nd):
+        z = centres[k] + radii[k] * np.exp(2j * np.pi * np.arange(2000) / 2000)
+        u = gammadot * z.imag + 0j
+        for m in range(nd):
+            u += np.array(_columns(z, centres[m], radii[m], nterms)).T @ sol[m * per_disk:(m + 1) * per_disk]
+        rigid = U[k] + 1j * Omega[k] * (z - centres[k])
+        worst = max(worst, float(np.max(abs(u - rigid))) / (abs(gammadot) * radii[k]))
+    return U, Omega, worst
+
+
+def relative_velocity(r, radii=(1.0, 1.0), gammadot=1.0, nterms=None):
+    """d(c2 - c1)/dt for disks at -r/2 and +r/2 (r complex)."""
+    gap = abs(r) - radii[0] - radii[1]
+    if gap <= 0:
+        raise ValueError(f"stokes2d: overlapping disks (gap {gap:g})")
+    # the collocation needs more terms as the gap closes (~ (a/gap)^1/2 scaling)
+    nterms = nterms or int(min(120, max(24, 12 * (min(radii) / gap) ** 0.5)))
+    U, _ = solve([-r / 2, r / 2], radii, gammadot, nterms)
+    return U[1] - U[0]
+
+
+def trajectory(r0, t_end, dt, radii=(1.0, 1.0), gammadot=1.0):
+    """Relative position c2 - c1 from r0 (complex) over t_end, classical RK4."""
+    r = complex(r0)
+    out = [(0.0, r)]
+    t = 0.0
+    n = int(np.ceil(t_end / dt))
+    h = t_end / n
+    for _ in range(n):
+        k1 = relative_velocity(r, radii, gammadot)
+        k2 = relative_velocity(r + 0.5 * h * k1, radii, gammadot)
+        k3 = relative_velocity(r + 0.5 * h * k2, radii, gammadot)
+        k4 = relative_velocity(r + h * k3, radii, gammadot)
+        r += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0
+        t += h
+        out.append((t, r))
+    return np.array([o[0] for o in out]), np.array([o[1] for o in out])

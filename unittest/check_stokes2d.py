@@ -1,0 +1,52 @@
+"""Checks of the two-cylinder Stokes reference of validation case M1
+(tools/sdpdtools/stokes2d.py) against exact results:
+- a lone free disk in shear u = (g y, 0) is carried with the flow and rotates at -g/2;
+- two equal disks: U1 = -U2 about the centre (symmetry), the no-slip condition holds
+  between the collocation points to 1e-4, the velocities converge with the number
+  of terms, and far apart they move with the undisturbed flow;
+- near contact on the extensional axis the pair separates at a speed ~ gap^(3/2)
+  (squeeze lubrication of two cylinders: force ~ gap^(-3/2) against an O(1) strain force).
+Prints "stokes2d: OK" when all hold."""
+import math
+import sys
+
+import numpy as np
+
+sys.path.insert(0, sys.argv[1])
+from sdpdtools import stokes2d  # noqa: E402
+
+fails = []
+
+
+def expect(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        fails.append(what)
+
+
+U, Om, res = stokes2d.solve([0.3 + 0.7j], [1.5], gammadot=2.0, nterms=12, residual=True)
+expect(abs(U[0] - 2.0 * 0.7) < 1e-12 and abs(Om[0] + 1.0) < 1e-12 and res < 1e-12,
+       f"lone disk: U = {U[0]:.3g} (1.4), Omega = {Om[0]:.12g} (-1), residual {res:.2g}")
+
+r = 2.1 * np.exp(0.6j)
+U, Om, res = stokes2d.solve([-r / 2, r / 2], [1.0, 1.0], nterms=40, residual=True)
+expect(abs(U[0] + U[1]) < 1e-10 and abs(Om[0] - Om[1]) < 1e-10,
+       f"two disks, symmetry: U1 + U2 = {abs(U[0] + U[1]):.2g}, Omega1 - Omega2 = {abs(Om[0] - Om[1]):.2g}")
+expect(res < 1e-4, f"two disks at gap 0.1: no-slip residual {res:.2g} between collocation points")
+U2, _ = stokes2d.solve([-r / 2, r / 2], [1.0, 1.0], nterms=80)
+expect(abs(U2[1] - U[1]) < 1e-6, f"two disks at gap 0.1: 40 vs 80 terms differ by {abs(U2[1] - U[1]):.2g}")
+
+far = 40.0 * np.exp(0.3j)
+v = stokes2d.relative_velocity(far)
+expect(abs(v - far.imag) < 0.01 * abs(far.imag),
+       f"far apart: relative velocity {v:.4g} vs undisturbed {far.imag:.4g}")
+
+ext = np.exp(0.25j * math.pi)
+gaps = [0.04, 0.02, 0.01]
+vr = [(stokes2d.relative_velocity(ext * (2 + g)) * np.conj(ext)).real for g in gaps]
+slopes = [math.log(vr[k + 1] / vr[k]) / math.log(gaps[k + 1] / gaps[k]) for k in range(2)]
+expect(all(abs(s - 1.5) < 0.15 for s in slopes) and all(x > 0 for x in vr),
+       f"extensional axis: separation speed ~ gap^p, p = {slopes[0]:.3f}, {slopes[1]:.3f} (1.5)")
+
+print("stokes2d: OK" if not fails else f"stokes2d: {len(fails)} FAILED")
+sys.exit(1 if fails else 0)
