@@ -34,4 +34,49 @@ expect_error "above the lattice packing limit" --box 8 8 --dx 0.1 --rc 0.45 --co
   -o data.hex > /dev/null || { echo "FAIL: hex lattice at phi = 0.687"; exit 1; }
 "$b" --dim 2 --box 22.2 22.2 --dx 0.3 --rc 0.9 --radius 1 --count 100 --lattice hex \
   -o data.hexp > /dev/null || { echo "FAIL: periodic hex lattice"; exit 1; }
+# ellipses: every boundary particle's nearest surface point lies on the ellipse,
+# along its unit outward normal, at the layer depth; the inertia file holds the
+# full ellipse (M = rho0 pi A B, I_zz = M (A^2 + B^2)/4), and fix rigid reads it
+"$b" --dim 2 --box 12 12 --dx 0.2 --rc 0.9 --walls --at 6 6 --ellipse 2 1.5 30 -o data.ell \
+  | sed 's/ETA/1.0/; s/SEED/7/; s/ C / 2.0 /' > in.ell
+/usr/bin/python3 - <<'PY' || { echo "FAIL: ellipse surface data"; exit 1; }
+import math
+lines = open("data.ell").read().split("\n")
+atoms = lines[lines.index("Atoms # bond") + 2:lines.index("Surface")]
+surf = lines[lines.index("Surface") + 2:]
+pos = {int(l.split()[0]): l.split() for l in atoms if l.strip()}
+worst, depths = 0.0, set()
+th = math.radians(30)
+for l in surf:
+    if not l.strip():
+        continue
+    k, sx, sy, sz, nx, ny, nz = (float(v) for v in l.split())
+    a = pos[int(k)]
+    if a[1] != "3":
+        continue
+    x, y = float(a[3]) + sx - 6, float(a[4]) + sy - 6
+    u, w = x * math.cos(th) + y * math.sin(th), -x * math.sin(th) + y * math.cos(th)
+    # on the ellipse, normal = gradient direction, s - r along the normal
+    worst = max(worst, abs((u / 2) ** 2 + (w / 1.5) ** 2 - 1), abs(math.hypot(nx, ny) - 1),
+                abs(sx * ny - sy * nx))
+    gu, gw = u / 4, w / 2.25
+    g = (gu * math.cos(th) - gw * math.sin(th), gu * math.sin(th) + gw * math.cos(th))
+    worst = max(worst, abs(g[0] * ny - g[1] * nx) / math.hypot(*g))
+    depths.add(round(math.hypot(sx, sy), 6))
+assert worst < 1e-6, worst
+assert sorted(depths) == [0.1, 0.3, 0.5, 0.7, 0.9], depths
+row = [l for l in open("data.ell.inertia") if not l.startswith("#")][1].split()
+M = math.pi * 2 * 1.5
+assert abs(float(row[1]) - M) < 1e-9 and abs(float(row[7]) - M * 6.25 / 4) < 1e-9, row
+PY
+grep -q "infile data.ell.inertia" in.ell || { echo "FAIL: snippet without infile"; exit 1; }
+cat >> in.ell <<'IN'
+velocity       all set 0 0 0
+timestep       0.0005
+run            20
+IN
+"$lmp" -in in.ell -log log.ell -screen none || { grep ERROR log.ell; echo "FAIL: ellipse run"; exit 1; }
+grep -q "Reading rigid body data for 1 bodies" log.ell || { echo "FAIL: infile not read"; exit 1; }
+expect_error "smallest radius of curvature" --box 12 12 --dx 0.2 --rc 0.9 --at 6 6 --ellipse 2 1 0
+expect_error "2D solids given with --at" --box 12 12 --dx 0.2 --rc 0.9 --count 1 --ellipse 2 1.5 0
 echo "build_suspension: OK"
