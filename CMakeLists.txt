@@ -47,11 +47,15 @@ set(CMAKE_PROJECT_lammps_INCLUDE ${SDPD_DIR}/cmake/register-user-sdpd.cmake)
 add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
 
 target_sources(lammps PRIVATE ${SDPD_SOURCES})
+# the density pass's kernel batch (sdpd_kernel_batch.h) vectorises only without
+# errno and trap semantics; neither flag changes a floating-point result
+set(SDPD_SOURCE_FLAGS -fno-math-errno -fno-trapping-math)
 if(SDPD_SANITIZE)
-  set_source_files_properties(${SDPD_SOURCES} TARGET_DIRECTORY lammps
-                              PROPERTIES COMPILE_OPTIONS "${SDPD_SANITIZE_FLAGS}")
+  list(APPEND SDPD_SOURCE_FLAGS ${SDPD_SANITIZE_FLAGS})
   target_link_options(lmp PRIVATE -fsanitize=address,undefined)
 endif()
+set_source_files_properties(${SDPD_SOURCES} TARGET_DIRECTORY lammps
+                            PROPERTIES COMPILE_OPTIONS "${SDPD_SOURCE_FLAGS}")
 target_include_directories(lammps PRIVATE ${SDPD_PACKAGE_DIR})
 # LAMMPS 4Feb2025 finds Debian's LAPACK for RHEO but does not link it (it only
 # does so for ELECTRODE/ML-POD); the bundled linalg is absent from Debian's source.
@@ -66,6 +70,7 @@ target_include_directories(lammps PRIVATE ${SDPD_FFTW3_INCLUDE})
 target_link_libraries(lammps PRIVATE ${SDPD_FFTW3_LIBRARY})
 
 # ---- plugin for other LAMMPS builds (plugin load sdpdplugin.so) -------------
+set_source_files_properties(${SDPD_SOURCES} PROPERTIES COMPILE_OPTIONS "${SDPD_SOURCE_FLAGS}")
 add_library(sdpdplugin MODULE ${SDPD_PACKAGE_DIR}/sdpdplugin.cpp ${SDPD_SOURCES})
 target_include_directories(sdpdplugin PRIVATE ${SDPD_PACKAGE_DIR} ${LAMMPS_SOURCE_DIR}/src
                            ${LAMMPS_SOURCE_DIR}/src/RIGID)

@@ -13,6 +13,7 @@
 #include "sdpd_boundary.h"
 #include "sdpd_eos.h"
 #include "sdpd_kernel.h"
+#include "sdpd_kernel_batch.h"
 #include "sdpd_pair_force.h"
 #include "sdpd_random.h"
 
@@ -141,7 +142,6 @@ void PairSDPDQuintic::compute_density()
 {
   const double *const *const x = atom->x;
   const int *const type = atom->type;
-  const tagint *const tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
@@ -154,6 +154,14 @@ void PairSDPDQuintic::compute_density()
   const int *const numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   const double w0 = QuinticKernel::w(0.0);
+
+  // one kernel for every type pair (the usual case: pair_coeff * *): the
+  // vectorised batch; else the kernel of each pair's types, scalar
+  const QuinticKernel &k0 = kernels[atom->ntypes + 2];    // (1,1)
+  bool uniform = true;
+  for (int it = 1; it <= atom->ntypes; it++)
+    for (int jt = 1; jt <= atom->ntypes; jt++)
+      uniform = uniform && kernel_row(it)[jt].h == k0.h && cutsq[it][jt] == cutsq[1][1];
 
   pair_first.resize(inum + 1);
   int npair = 0;
@@ -178,32 +186,53 @@ void PairSDPDQuintic::compute_density()
     double *const pF = pair_F.data();
     double *const pir = pair_inv_r.data();
 
-    // branch-free over the skin: every neighbour is evaluated (q clamped to the
-    // support, where w = w' = 0) and written, the count advances only inside
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const int jtype = type[j];
-      if (rsq == 0.0)
-        error->one(FLERR, "Pair style sdpd/quintic: atoms {} and {} are at the same position",
-                   tag[i], tag[j]);
-      const double inside = rsq < cutsqi[jtype] ? 1.0 : 0.0;
-      const QuinticKernel &k = krow[jtype];
-      const double r = std::sqrt(rsq);
-      const double inv_r = 1.0 / r;
-      double wq, dwq;
-      const double q = r * k.inv_h;
-      // min without a libm call: x < y ? x : y is the minsd instruction
-      QuinticKernel::w_dw(q < QuinticKernel::support ? q : QuinticKernel::support, wq, dwq);
-      const double wij = inside * k.wnorm * wq;
-      di += wij;
-      if (newton_pair || j < nlocal) numdens[j] += wij;
-      // F = -W'/r = -fnorm w'(q)/q with 1/q = h/r
-      pj[npair] = j;
-      pF[npair] = -k.fnorm * dwq * k.h * inv_r;
-      pir[npair] = inv_r;
-      npair += rsq < cutsqi[jtype];
+    if (uniform) {
+      if ((int) batch_rsq.size() < jnum) {
+        for (auto *v : {&batch_rsq, &batch_w, &batch_F, &batch_inv_r, &batch_in}) v->resize(jnum);
+        batch_j.resize(jnum);
+      }
+      // gather, then the arithmetic of all neighbours in one vectorised batch
+      // (skin pairs too: q is clamped to the support, where w = w' = 0), then
+      // the scatter into the densities and the pairs inside the cutoff
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+        batch_j[jj] = j;
+        batch_rsq[jj] = dx * dx + dy * dy + dz * dz;
+      }
+      SDPD::kernel_batch(batch_rsq.data(), jnum, k0, cutsqi[itype], batch_w.data(),
+                         batch_F.data(), batch_inv_r.data(), batch_in.data());
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = batch_j[jj];
+        if (batch_rsq[jj] == 0.0) same_position_error(i, j);
+        const double wij = batch_w[jj];
+        di += wij;
+        if (newton_pair || j < nlocal) numdens[j] += wij;
+        pj[npair] = j;
+        pF[npair] = batch_F[jj];
+        pir[npair] = batch_inv_r[jj];
+        npair += batch_in[jj] != 0.0;
+      }
+    } else {
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        const int jtype = type[j];
+        if (rsq == 0.0) same_position_error(i, j);
+        if (rsq >= cutsqi[jtype]) continue;
+        const QuinticKernel &k = krow[jtype];
+        const double r = std::sqrt(rsq);
+        const double inv_r = 1.0 / r;
+        double wq, dwq;
+        QuinticKernel::w_dw(r * k.inv_h, wq, dwq);
+        const double wij = k.wnorm * wq;
+        di += wij;
+        if (newton_pair || j < nlocal) numdens[j] += wij;
+        pj[npair] = j;
+        pF[npair] = -k.fnorm * dwq * k.h * inv_r;
+        pir[npair++] = inv_r;
+      }
     }
     numdens[i] += di;
   }
@@ -212,6 +241,12 @@ void PairSDPDQuintic::compute_density()
   comm_mode = COMM_DENSITY;
   if (newton_pair) comm->reverse_comm(this, 1);
   comm->forward_comm(this, 1);
+}
+
+void PairSDPDQuintic::same_position_error(int i, int j)
+{
+  error->one(FLERR, "Pair style sdpd/quintic: atoms {} and {} are at the same position",
+             atom->tag[i], atom->tag[j]);
 }
 
 /* ----------------------------------------------------------------------

@@ -97,6 +97,10 @@ class PairSDPDQuintic : public Pair {
   std::vector<double> pair_F;
   std::vector<double> pair_inv_r;
 
+  // per-i scratch of the density pass: the kernel batch of all neighbours
+  std::vector<int> batch_j;
+  std::vector<double> batch_rsq, batch_w, batch_F, batch_inv_r, batch_in;
+
   // per-i scratch of the thermal form-B loop
   std::vector<tagint> pair_tag;
   std::vector<uint64_t> pair_bits;
@@ -108,6 +112,7 @@ class PairSDPDQuintic : public Pair {
   void allocate();
   void grow_peratom();
   void compute_density();
+  [[noreturn]] void same_position_error(int i, int j);
   void update_eos_terms(int nall);
   template <int FORM, int THERMAL, int SOLIDS> void compute_forces();
   void check_acceleration();
