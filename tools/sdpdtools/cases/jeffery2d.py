@@ -16,6 +16,10 @@ centre), gammadot = 0.10575, eta = 8.46, c = 50, dx = 0.2, Re = gammadot A^2/nu
 = 0.05; 7 strain units (a little more than T/2). A disk (A = B = 1.75) in the same
 box measures what the walls and the resolution do to a rotation rate (unbounded:
 exactly gammadot/2); its factor is printed, not applied.
+
+Measured (session 4, results/): p/q = 1.824 (+2.6 %), (p + q)/gammadot = 1.021
+(+2.1 %), half turn after 6.43 strain units (-1.75 %); the disk rotates at
+0.526 gammadot (+5.3 %), so part of the ellipse's excess speed is the box.
 """
 import math
 import os
