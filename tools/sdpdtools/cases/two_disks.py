@@ -16,6 +16,20 @@ with the M2 repulsion (negligible at these gaps). dx = 0.1 is not run (16x the
 cost). The walls (10 a from the centre) and the periodic images (20 a) are
 not in the reference.
 
+Measured (session 4, results/; FAIL): qualitatively right - the closed orbit
+closes, the open trajectory passes by nearly fore-aft symmetrically - but the
+simulated paths hug the other disk: the closed orbit crosses y_rel = 0 at
+x_rel = 2.51 a (dx = 0.2) and 2.58 a (dx = 0.1) instead of 2.89 a, 8 % / 6 %
+later; the open one comes to a gap of 0.19 a instead of 0.27 a; paths up to
+0.36 a (dx 0.2) and 0.30 a (dx 0.1) from Stokes'. Not the walls: the closed
+orbit in boxes of 10, 20 and 40 (4x shear rate, 4 strains) differs by <= 0.05 a
+at 20 vs 40. Lubrication decides it: without fix lubricate/split the orbit is
+wider than Stokes' (x_rel 2.72 instead of 2.36 a after 3 strains, s_c = h/2
+alike), with the default s_c = r_c/2 it is narrower (2.15 a); beta_max 10
+makes it narrower still (2.08 a). The open trajectory's start (gap 4 a) already
+drifts from Stokes': a 20-wide box is small for 2D's 1/r disturbances (the spec
+asks for 40 x 40).
+
 Checks: the closed orbit crosses the line of the walls' motion (y_rel = 0)
 at the reference's x_rel, and the strain of the crossing; the open
 trajectory leaves with the reference's final offset y_rel (5 %); for both
@@ -38,6 +52,9 @@ GAMMADOT = 0.10575
 
 # name: (offset of disk 2 from disk 1 at the start, strains to run)
 TRAJECTORIES = {"closed": ((0.0, 2.1), 14.0), "open": ((-6.0, 0.9), 15.0)}
+# the closed orbit at dx = 0.1: a 12 x 12 box at 4x the shear rate (Re = 0.05)
+# to afford it (the 10 x 10 and 20 x 20 boxes at dx = 0.2 differ by ~0.05 a)
+FINE = dict(offset=(0.0, 2.1), nstrain=14.0, box=12.0, dx=0.1, gammadot=4 * GAMMADOT)
 
 
 def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1):
@@ -103,14 +120,14 @@ def crossing(strain, r):
 def compare(v, case, name, strain, r_sim, r_ref):
     v.check_abs(case, path_distance(r_sim, r_ref), 0.1,
                 what=f"{name} trajectory: largest distance from the Stokes path (units of a)")
-    if name == "closed":
+    if name.startswith("closed"):
         s_sim, x_sim = crossing(strain, r_sim)
         s_ref, x_ref = crossing(strain, r_ref)
         if s_sim is None or s_ref is None:
-            v.check_abs(case, 1.0, 0.0, what="closed trajectory: no crossing of y_rel = 0 (not closed)")
+            v.check_abs(case, 1.0, 0.0, what=f"{name} trajectory: no crossing of y_rel = 0 (not closed)")
             return
-        v.check(case, x_sim, x_ref, 5.0, what="closed trajectory: x_rel/a where it crosses y_rel = 0")
-        v.check(case, s_sim, s_ref, 5.0, what="closed trajectory: strain of that crossing")
+        v.check(case, x_sim, x_ref, 5.0, what=f"{name} trajectory: x_rel/a where it crosses y_rel = 0")
+        v.check(case, s_sim, s_ref, 5.0, what=f"{name} trajectory: strain of that crossing")
     else:
         v.check(case, r_sim[-1].imag, r_ref[-1].imag, 5.0,
                 what=f"open trajectory: y_rel/a at x_rel/a = {r_ref[-1].real:.3g} (reference), "
@@ -128,32 +145,37 @@ def quick(work, v):
 
 
 def full(work, v, runs=None):
+    """runs: optional {name: centres.dat} of finished runs with these parameters
+    (name = closed, open, closed_dx0.1) instead of running them."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    runs = runs or {}
     out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
     os.makedirs(out_dir, exist_ok=True)
-    fig, ax = plt.subplots(figsize=(7.0, 4.2))
-    for name, (offset, nstrain) in TRAJECTORIES.items():
-        if runs and name in runs:
+    fig, ax = plt.subplots(figsize=(7.0, 4.6))
+    cases = [(name, dict(offset=o, nstrain=n), "dx = 0.2, box 20") for name, (o, n) in TRAJECTORIES.items()]
+    cases.append(("closed_dx0.1", FINE, "dx = 0.1, box 12"))
+    for name, kw, label in cases:
+        if name in runs:
             strain, r_sim = read_centres(runs[name])
         else:
-            strain, r_sim = simulate(work, name, offset, nstrain)
+            strain, r_sim = simulate(work, name.split("_")[0], **kw)
         r_ref = reference(r_sim[0], strain)
         compare(v, NAME, name, strain, r_sim, r_ref)
         with open(os.path.join(out_dir, f"{name}.dat"), "w") as f:
             f.write("# strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes reference), units of a\n")
             for s, p, q in zip(strain, r_sim, r_ref):
                 f.write(f"{s:.5g} {p.real:.6g} {p.imag:.6g} {q.real:.6g} {q.imag:.6g}\n")
-        ax.plot(r_ref.real, r_ref.imag, "k-", lw=1.5)
-        ax.plot(r_sim.real, r_sim.imag, "o", ms=2.5, label=f"{name}: SDPD, dx = 0.2")
+        ax.plot(r_ref.real, r_ref.imag, "k-", lw=1.2)
+        ax.plot(r_sim.real, r_sim.imag, "o", ms=2.0, label=f"{name.split('_')[0]}: SDPD, {label}")
     ax.plot([], [], "k-", label="two-cylinder Stokes flow (collocation)")
     t = np.linspace(0, 2 * np.pi, 200)
     ax.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
     ax.set_aspect("equal")
     ax.set_xlabel("x_rel / a (flow direction)")
     ax.set_ylabel("y_rel / a")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=7, loc="lower left")
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "two_disks.png"), dpi=110)
     plt.close(fig)
