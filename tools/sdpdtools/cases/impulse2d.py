@@ -1,0 +1,140 @@
+"""B2 (2D): a disk started impulsively in a periodic fluid at rest; the long-time
+tail of its velocity in the centre-of-mass frame, u(t) = V(t) - V_cm.
+
+Once the start-up (a few a^2/nu) is over, the disk moves with the fluid around
+it, and the momentum p0 = M V0 it was given spreads by diffusion. In unbounded
+2D flow u(t) = p0 / (8 pi rho nu t) (the transverse half of a diffusing impulse):
+exponent -1. In the periodic box of side L the same argument gives the lattice
+sum u(t) = (p0 / (rho L^2)) sum_{k != 0} (1 - k_x^2/k^2) exp(-nu k^2 t), which
+bends away from 1/t as t approaches L^2/(4 pi^2 nu) (the slowest mode).
+
+Parameters as validation.md B2 (nu = 20, c = 100, V0 = 1, dx = 0.2) but L = 60
+instead of 30: in the 30-box the periodic images bend the tail (the lattice sum
+itself has exponent -1.2 to -1.3 there). The impulse also sends a sound pulse
+round the periodic box that passes the disk every L/c = 0.6 and modulates u by
+up to +-25 %, so the fit window spans two whole acoustic periods,
+t = 0.6 ... 1.8 (= 12 ... 36 a^2/nu). 89 990 particles, 6756 steps, ~2 min on 2
+ranks. Checks: the exponent of a power-law fit of u(t) over the window within
+10 % of -1 (validation.md); the time integral of u over the window within 5 %
+of the lattice sum's (no free parameter; the lattice sum's own exponent over
+the window, about -1.08, is printed).
+Measured (session 4): exponent -1.003; integral 0.968 of the lattice sum's.
+3D (exponent -3/2) is not done: a box large enough for a tail window is
+~10^6 particles here.
+"""
+import math
+import os
+import subprocess
+
+import numpy as np
+
+from ..lammps import TOP, run, read_rows
+
+NAME = "impulse2d"
+SUMMARY = "B2 (2D): impulsively started disk, velocity tail ~ t^-1 (10 %) and the periodic-box theory"
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.impulse2d")
+BUILDER = os.path.join(TOP, "tools", "build_suspension")
+FIT = (0.6, 1.8)        # two acoustic periods L/c at L = 60, c = 100
+
+
+def simulate(work, L=30.0, dx=0.2, nu=20.0, c=100.0, V0=1.0, tend=1.5, nprocs=2):
+    os.makedirs(work, exist_ok=True)
+    data = os.path.join(work, "data.disk")
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(L), str(L), "--dx", str(dx),
+                    "--rc", str(4.5 * dx), "--radius", "1", "--at", str(L / 2), str(L / 2), "-o", data],
+                   check=True, capture_output=True)
+    run(SCRIPT, work, dict(data=data, L=L, dx=dx, nu=nu, c=c, V0=V0, tend=tend), nprocs=nprocs)
+    nfluid = count_fluid(data)
+    rows = np.array(read_rows(os.path.join(work, "velocity.dat")))
+    p0 = math.pi * V0                       # full disk mass rho pi a^2, rho = 1
+    total = nfluid * dx * dx + math.pi      # fluid particles carry rho dx^2
+    return rows[:, 0], rows[:, 1] - p0 / total, p0
+
+
+def count_fluid(data):
+    n, atoms = 0, False
+    with open(data) as f:
+        for line in f:
+            if line.startswith("Atoms"):
+                atoms = True
+                continue
+            if atoms:
+                parts = line.split()
+                if not parts:
+                    continue
+                if len(parts) < 6 or not parts[0].isdigit():
+                    break
+                n += parts[2] == "1"
+    return n
+
+
+def lattice_sum(t, p0, L, nu, kmax=200):
+    """u(t) of a diffusing impulse p0 at its origin in a periodic box (rho = 1)."""
+    n = np.arange(-kmax, kmax + 1)
+    kx, ky = np.meshgrid(2 * np.pi * n / L, 2 * np.pi * n / L, indexing="ij")
+    k2 = kx * kx + ky * ky
+    keep = k2 > 0
+    weight = (1.0 - kx[keep] ** 2 / k2[keep])
+    return np.array([p0 / (L * L) * np.sum(weight * np.exp(-nu * k2[keep] * tt)) for tt in np.atleast_1d(t)])
+
+
+def fit_exponent(t, u, lo, hi):
+    keep = (t >= lo) & (t <= hi) & (u > 0)
+    return np.polyfit(np.log(t[keep]), np.log(u[keep]), 1)[0]
+
+
+def quick(work, v):
+    """L = 20 up to t = 0.65: the integral of u over two acoustic periods
+    (t = 0.2 ... 0.6) against the periodic lattice sum, 15 % (a regression
+    check: this early in the small box u is 9.6 % below it; the full case, later
+    and in the 60-box, holds 5 %)."""
+    L = 20.0
+    t, u, p0 = simulate(work, L=L, tend=0.65)
+    keep = (t >= 0.2) & (t <= 0.6)
+    ratio = np.trapz(u[keep], t[keep]) / np.trapz(lattice_sum(t[keep], p0, L, 20.0), t[keep])
+    v.check(NAME + "-quick", float(ratio), 1.0, 15.0,
+            what="integral of u(t) over t = 0.2 ... 0.6 / periodic-box diffusion theory (L = 20)")
+
+
+def full(work, v, velocity_file=None):
+    """velocity_file: optional velocity.dat of a finished run with these parameters"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    L, nu, tend = 60.0, 20.0, 1.9
+    if velocity_file:
+        rows = np.array(read_rows(velocity_file))
+        nfluid = count_fluid(os.path.join(os.path.dirname(velocity_file), "data.disk"))
+        p0 = math.pi
+        t, u = rows[:, 0], rows[:, 1] - p0 / (nfluid * 0.04 + math.pi)
+    else:
+        t, u, p0 = simulate(work, L=L, nu=nu, tend=tend)
+    ref = lattice_sum(t, p0, L, nu, kmax=300)
+    keep = (t >= FIT[0]) & (t <= FIT[1])
+    slope = fit_exponent(t, u, *FIT)
+    v.check(NAME, slope, -1.0, 10.0,
+            what=f"exponent of u(t) ~ t^p fitted over t = {FIT[0]} ... {FIT[1]} (2D tail -1)")
+    print(f"{NAME}: the periodic-box lattice sum has exponent {fit_exponent(t, ref, *FIT):.3f} over the "
+          f"same window (information)", flush=True)
+    ratio = np.trapz(u[keep], t[keep]) / np.trapz(ref[keep], t[keep])
+    v.check(NAME, float(ratio), 1.0, 5.0,
+            what=f"integral of u(t) over t = {FIT[0]} ... {FIT[1]} / the periodic-box lattice sum's")
+    out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, "impulse2d.dat"), "w") as f:
+        f.write("# time  u = V - V_cm (simulation)  p0/(8 pi rho nu t)  periodic lattice sum (L = 60)\n")
+        for k in range(0, len(t), 5):
+            if t[k] > 0:
+                f.write(f"{t[k]:.5g} {u[k]:.6g} {p0 / (8 * math.pi * nu * t[k]):.6g} {ref[k]:.6g}\n")
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    pos = (t > 0) & (u > 0)
+    ax.loglog(t[pos], u[pos], "b-", lw=1, label="SDPD disk, dx = 0.2, L = 60")
+    ax.loglog(t[t > 0], p0 / (8 * math.pi * nu * t[t > 0]), "k:", label="p0/(8 pi rho nu t), unbounded")
+    ax.loglog(t[t > 0.02], ref[t > 0.02], "k-", label="diffusing impulse, periodic box")
+    ax.axvspan(*FIT, color="0.9", label="fit window (2 acoustic periods)")
+    ax.set_xlabel("t")
+    ax.set_ylabel("V - V_cm")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "impulse2d.png"), dpi=110)
+    plt.close(fig)
