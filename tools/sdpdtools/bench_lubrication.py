@@ -128,3 +128,37 @@ def dense(work, out, name, strain=0.05):
     if n is not None:
         out(f"BENCH {name} in-step explicit sub-stepping smallest stable count: {n} count")
         out(f"RATIO {name} speed-up of splitting over in-step sub-stepping at {n}: {r[0] / loop:.2f}")
+
+
+def sweep_run(work, count, box, tol, strain=1.0, skip=0.5):
+    """Mean sweep count per step of fix lubricate/split in the M2 setup (walls,
+    disks on shifted rows, gap 0.1) after skip strain units; also the wall time."""
+    from .shear import read_stress
+    tag = f"n{count}_L{box:g}_tol{tol:g}"
+    wd = os.path.join(work, tag)
+    os.makedirs(wd, exist_ok=True)
+    data = os.path.join(wd, "data.suspension")
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(box), str(box), "--dx", "0.2",
+                    "--rc", "0.9", "--radius", "1", "--count", str(count), "--lattice", "hex", "--walls",
+                    "--gap", "0.1", "-o", data], check=True, capture_output=True)
+    log = run(CONFINED, wd, dict(data=data, Lx=box, Ly=box, tol=tol, nstrain=strain, skip=skip))
+    rows = read_stress(os.path.join(wd, "stress.dat"))
+    keep = rows[:, 1] >= skip
+    return dict(phi=count * math.pi / box ** 2, count=count, box=box, tol=tol,
+                sweeps=float(rows[keep, 3].mean()), loop=loop_seconds(log),
+                stage=last_thermo(log, "f_lub[8]"))
+
+
+def sweeps(work, out, name, counts=(24, 40, 48, 56), tols=(1e-3, 1e-2)):
+    """M3: mean sweeps per step against concentration and tolerance (16 x 16), and
+    at phi = 0.589 in the 32 x 32 box (the count must not grow with size)."""
+    for count in counts:
+        for tol in tols:
+            r = sweep_run(work, count, 16.0, tol)
+            out(f"BENCH {name} phi {r['phi']:.3f} eps {tol:g} (16x16) mean sweeps per step: "
+                f"{r['sweeps']:.3g} count")
+            out(f"RATIO {name} phi {r['phi']:.3f} eps {tol:g} (16x16) lubrication stage share: "
+                f"{100 * r['stage'] / r['loop']:.2f} %")
+    r = sweep_run(work, 192, 32.0, 1e-3)
+    out(f"BENCH {name} phi {r['phi']:.3f} eps 0.001 (32x32, 192 disks) mean sweeps per step: "
+        f"{r['sweeps']:.3g} count")
