@@ -65,7 +65,8 @@ const char cite_sdpd_quintic[] =
 
 PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
     Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
-    check_every(100), beta_max(1.5), bb(0), solids(nullptr), solid(nullptr), bdata(nullptr),
+    check_every(100), beta_max(1.5), bb(0), uniform_kernel(false), solids(nullptr), solid(nullptr),
+    bdata(nullptr),
     rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
     nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
     invd2(nullptr), fcheck(nullptr), comm_mode(COMM_DENSITY), dt_warned(0)
@@ -155,13 +156,9 @@ void PairSDPDQuintic::compute_density()
   int **firstneigh = list->firstneigh;
   const double w0 = QuinticKernel::w(0.0);
 
-  // one kernel for every type pair (the usual case: pair_coeff * *): the
-  // vectorised batch; else the kernel of each pair's types, scalar
-  const QuinticKernel &k0 = kernels[atom->ntypes + 2];    // (1,1)
-  bool uniform = true;
-  for (int it = 1; it <= atom->ntypes; it++)
-    for (int jt = 1; jt <= atom->ntypes; jt++)
-      uniform = uniform && kernel_row(it)[jt].h == k0.h && cutsq[it][jt] == cutsq[1][1];
+  // one kernel for every type pair (see setup()): the vectorised batch; else
+  // the kernel of each pair's types, scalar
+  const QuinticKernel &k0 = kernel_row(1)[1];
 
   pair_first.resize(inum + 1);
   int npair = 0;
@@ -186,7 +183,7 @@ void PairSDPDQuintic::compute_density()
     double *const pF = pair_F.data();
     double *const pir = pair_inv_r.data();
 
-    if (uniform) {
+    if (uniform_kernel) {
       if ((int) batch_rsq.size() < jnum) {
         for (auto *v : {&batch_rsq, &batch_w, &batch_F, &batch_inv_r, &batch_in}) v->resize(jnum);
         batch_j.resize(jnum);
@@ -450,8 +447,11 @@ void PairSDPDQuintic::check_acceleration()
 void PairSDPDQuintic::setup()
 {
   double dt_visc = HUGE_VAL, dt_sound = HUGE_VAL;
+  // one cutoff, hence one kernel, for every type pair (the usual pair_coeff * *)
+  uniform_kernel = true;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
+      uniform_kernel = uniform_kernel && cut[i][j] == cut[1][1];
       const double h = cut[i][j] / QuinticKernel::support;
       const double rho_min = MIN(rho0[i], rho0[j]);
       const double c_max = MAX(soundspeed[i], soundspeed[j]);

@@ -6,18 +6,19 @@
    vectorises the square roots, divisions and quintics: four pairs at a time
    where the processor has AVX2 (a run-time clone), two with SSE2. This needs
    -fno-math-errno -fno-trapping-math on the including file (CMakeLists.txt
-   sets them; they change no result, see the unit test); without them the loop
-   stays scalar and gives the same numbers. Header-only, no LAMMPS types.
+   sets them; they change no result); without them the loop stays scalar and
+   gives the same numbers. Header-only, no LAMMPS types.
 ------------------------------------------------------------------------- */
 
 #ifndef SDPD_KERNEL_BATCH_H
 #define SDPD_KERNEL_BATCH_H
 
+#include "sdpd_clones.h"
 #include "sdpd_kernel.h"
 
 namespace SDPD {
 
-// For the squared distances rsq[k], k < n, to one kernel (k): W (0 beyond the
+// For the squared distances rsq[m], m < n, and one kernel k: W (0 beyond the
 // cutoff), F = -W'/r, 1/r and 1.0 inside the cutoff, 0.0 outside. Rounded
 // exactly as QuinticKernel::w_dw and the scalar pair loops.
 inline void kernel_batch_loop(const double *__restrict rsq, int n, const QuinticKernel &k,
@@ -40,15 +41,9 @@ inline void kernel_batch_loop(const double *__restrict rsq, int n, const Quintic
   }
 }
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define SDPD_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define SDPD_KERNEL_CLONES
-#endif
-
-SDPD_KERNEL_CLONES inline void kernel_batch(const double *rsq, int n, const QuinticKernel &k,
-                                            double cutsq, double *w, double *F, double *inv_r,
-                                            double *inside)
+SDPD_CLONES inline void kernel_batch(const double *rsq, int n, const QuinticKernel &k,
+                                     double cutsq, double *w, double *F, double *inv_r,
+                                     double *inside)
 {
   kernel_batch_loop(rsq, n, k, cutsq, w, F, inv_r, inside);
 }

@@ -11,6 +11,8 @@
 #ifndef SDPD_RANDOM_H
 #define SDPD_RANDOM_H
 
+#include "sdpd_clones.h"
+
 #include <cmath>
 #include <cstdint>
 
@@ -131,11 +133,6 @@ inline void first_bits_loop(uint32_t seed, uint64_t step, Tag ti, const Tag *tj,
   }
 }
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define SDPD_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define SDPD_CLONES
-#endif
 
 SDPD_CLONES inline void first_bits_batch(uint32_t seed, uint64_t step, int32_t ti,
                                          const int32_t *tj, int n, uint64_t *bits)
