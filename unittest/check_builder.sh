@@ -11,12 +11,12 @@ b="$top/tools/build_suspension"
 "$b" --dim 2 --box 8 8 --dx 0.1 --rc 0.45 --radius 1 --count 3 --walls --gap 0.2 --seed 3 \
   -o data.again > /dev/null
 cmp -s <(tail -n +2 data.susp) <(tail -n +2 data.again) || { echo "FAIL: not reproducible"; exit 1; }
-cat >> in.susp <<'IN'
-velocity       all set 0 0 0
-timestep       0.0005
-run            50
-IN
-"$lmp" -in in.susp -log log.susp -screen none || { grep ERROR log.susp; echo "FAIL: run"; exit 1; }
+# run_snippet NAME STEPS: the printed snippet in.NAME, at rest, for STEPS steps
+run_snippet() {
+  printf 'velocity       all set 0 0 0\ntimestep       0.0005\nrun            %s\n' "$2" >> "in.$1"
+  "$lmp" -in "in.$1" -log "log.$1" -screen none || { grep ERROR "log.$1"; echo "FAIL: $1 run"; exit 1; }
+}
+run_snippet susp 50
 grep -q "3 rigid bodies\|5 rigid bodies" log.susp || { echo "FAIL: bodies"; exit 1; }
 expect_error() {
   local msg=$1; shift
@@ -70,12 +70,7 @@ M = math.pi * 2 * 1.5
 assert abs(float(row[1]) - M) < 1e-9 and abs(float(row[7]) - M * 6.25 / 4) < 1e-9, row
 PY
 grep -q "infile data.ell.inertia" in.ell || { echo "FAIL: snippet without infile"; exit 1; }
-cat >> in.ell <<'IN'
-velocity       all set 0 0 0
-timestep       0.0005
-run            20
-IN
-"$lmp" -in in.ell -log log.ell -screen none || { grep ERROR log.ell; echo "FAIL: ellipse run"; exit 1; }
+run_snippet ell 20
 grep -q "Reading rigid body data for 1 bodies" log.ell || { echo "FAIL: infile not read"; exit 1; }
 expect_error "smallest radius of curvature" --box 12 12 --dx 0.2 --rc 0.9 --at 6 6 --ellipse 2 1 0
 expect_error "2D solids given with --at" --box 12 12 --dx 0.2 --rc 0.9 --count 1 --ellipse 2 1.5 0
