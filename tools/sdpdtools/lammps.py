@@ -93,6 +93,26 @@ def read_rows(path):
     return rows
 
 
+def data_atoms(path):
+    """The rows of the Atoms section of a LAMMPS data file, each as its list of
+    words (atom_style bond: id mol type x y z [ix iy iz])."""
+    rows, inside = [], False
+    with open(path) as f:
+        for line in f:
+            words = line.split()
+            if line.startswith("Atoms"):
+                inside = True
+            elif inside and words:
+                if not words[0].isdigit():
+                    break
+                rows.append(words)
+            elif inside and rows:
+                break
+    if not rows:
+        raise BadInput(f"{path}: no Atoms section")
+    return rows
+
+
 def read_fix_ave_time(path):
     """Rows of a fix ave/time file as a 2-D array."""
     return np.array(read_rows(path))

@@ -1,6 +1,25 @@
 """The one-line verdict every validation case prints, and result files."""
 import os
 
+from .lammps import TOP
+
+
+def results_dir(case):
+    """examples/validation/CASE/results/, created if missing: where a full case
+    writes its numbers and plots (committed)."""
+    path = os.path.join(TOP, "examples", "validation", case, "results")
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
+def save_png(fig, path):
+    """Write a matplotlib figure as the cases' PNGs are written, and free it."""
+    import matplotlib.pyplot as plt
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
 
 class Verdicts:
     def __init__(self):

@@ -90,19 +90,20 @@ def relative_velocity(r, radii=(1.0, 1.0), gammadot=1.0, nterms=None):
     return U[1] - U[0]
 
 
-def trajectory(r0, t_end, dt, radii=(1.0, 1.0), gammadot=1.0):
-    """Relative position c2 - c1 from r0 (complex) over t_end, classical RK4."""
+def trajectory(r0, times, radii=(1.0, 1.0), gammadot=1.0, max_step=0.05):
+    """Relative position c2 - c1 from r0 (complex) at the given increasing times
+    (classical RK4, steps of at most max_step between them)."""
     r = complex(r0)
-    out = [(0.0, r)]
-    t = 0.0
-    n = int(np.ceil(t_end / dt))
-    h = t_end / n
-    for _ in range(n):
-        k1 = relative_velocity(r, radii, gammadot)
-        k2 = relative_velocity(r + 0.5 * h * k1, radii, gammadot)
-        k3 = relative_velocity(r + 0.5 * h * k2, radii, gammadot)
-        k4 = relative_velocity(r + h * k3, radii, gammadot)
-        r += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0
-        t += h
-        out.append((t, r))
-    return np.array([o[0] for o in out]), np.array([o[1] for o in out])
+    out = [r]
+    f = lambda z: relative_velocity(z, radii, gammadot)
+    for t0, t1 in zip(times[:-1], times[1:]):
+        n = max(1, int(np.ceil((t1 - t0) / max_step)))
+        h = (t1 - t0) / n
+        for _ in range(n):
+            k1 = f(r)
+            k2 = f(r + 0.5 * h * k1)
+            k3 = f(r + 0.5 * h * k2)
+            k4 = f(r + h * k3)
+            r += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0
+        out.append(r)
+    return np.array(out)

@@ -13,6 +13,7 @@ import os
 import numpy as np
 
 from ..lammps import TOP, run
+from ..report import results_dir, save_png
 from ..chunks import last_block
 
 NAME = "channel"
@@ -71,8 +72,4 @@ def full(work, v):
             ax.legend(fontsize=7)
             k += 1
     axes[0].set_ylabel("y")
-    fig.tight_layout()
-    out = os.path.join(TOP, "examples", "validation", NAME, "results", "channel.png")
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_png(fig, os.path.join(results_dir(NAME), "channel.png"))

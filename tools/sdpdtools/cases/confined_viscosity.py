@@ -27,6 +27,7 @@ import subprocess
 import numpy as np
 
 from ..lammps import TOP, run
+from ..report import results_dir, save_png
 from ..shear import block_mean, read_chunks, read_stress, shear_rate
 
 NAME = "confined_viscosity"
@@ -123,8 +124,7 @@ def full(work, v):
         report(v, NAME, explicit[n])
         agree(v, NAME, implicit[n], explicit[n])
 
-    out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
-    os.makedirs(out_dir, exist_ok=True)
+    out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "viscosity.dat"), "w") as f:
         f.write("# phi count mode nsub eta_r se shear_rate mean_sweeps min_gap steps wall_s KD\n")
         for r in list(implicit.values()) + list(explicit.values()):
@@ -147,6 +147,4 @@ def full(work, v):
     bx.set_xlabel("fluid vx")
     bx.set_ylabel("y")
     bx.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "confined_viscosity.png"), dpi=110)
-    plt.close(fig)
+    save_png(fig, os.path.join(out_dir, "confined_viscosity.png"))

@@ -6,6 +6,7 @@ import os
 import numpy as np
 
 from ..lammps import TOP, run, read_fix_ave_time
+from ..report import save_png
 
 
 def fitted_rate(path, skip_fraction=0.1):
@@ -59,11 +60,4 @@ def plot(path, results, title):
     a2.set_ylabel("decay-rate error (%)")
     a2.grid(True, which="both", alpha=0.3)
     fig.suptitle(title)
-    fig.tight_layout()
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
-def results_dir(case):
-    return os.path.join(TOP, "examples", "validation", case, "results")
+    save_png(fig, path)

@@ -15,6 +15,7 @@ import os
 import subprocess
 
 from ..lammps import TOP, run, read_fix_ave_time
+from ..report import results_dir, save_png
 
 NAME = "drag2d"
 SUMMARY = "drag on a periodic square array of disks vs Sangani-Acrivos (3 % for C <= 0.5)"
@@ -101,8 +102,4 @@ def full(work, v):
     ax.set_xlabel("C = pi a^2 / L^2")
     ax.set_ylabel("F / (eta V)")
     ax.legend()
-    fig.tight_layout()
-    out = os.path.join(TOP, "examples", "validation", NAME, "results", "drag2d.png")
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_png(fig, os.path.join(results_dir(NAME), "drag2d.png"))

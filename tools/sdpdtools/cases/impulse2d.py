@@ -28,7 +28,8 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, run, read_rows
+from ..lammps import TOP, data_atoms, run, read_rows
+from ..report import results_dir, save_png
 
 NAME = "impulse2d"
 SUMMARY = "B2 (2D): impulsively started disk, velocity tail ~ t^-1 (10 %) and the periodic-box theory"
@@ -52,20 +53,7 @@ def simulate(work, L=30.0, dx=0.2, nu=20.0, c=100.0, V0=1.0, tend=1.5, nprocs=2)
 
 
 def count_fluid(data):
-    n, atoms = 0, False
-    with open(data) as f:
-        for line in f:
-            if line.startswith("Atoms"):
-                atoms = True
-                continue
-            if atoms:
-                parts = line.split()
-                if not parts:
-                    continue
-                if len(parts) < 6 or not parts[0].isdigit():
-                    break
-                n += parts[2] == "1"
-    return n
+    return sum(words[2] == "1" for words in data_atoms(data))
 
 
 def lattice_sum(t, p0, L, nu, kmax=200):
@@ -119,8 +107,7 @@ def full(work, v, velocity_file=None):
     ratio = np.trapz(u[keep], t[keep]) / np.trapz(ref[keep], t[keep])
     v.check(NAME, float(ratio), 1.0, 5.0,
             what=f"integral of u(t) over t = {FIT[0]} ... {FIT[1]} / the periodic-box lattice sum's")
-    out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
-    os.makedirs(out_dir, exist_ok=True)
+    out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "impulse2d.dat"), "w") as f:
         f.write("# time  u = V - V_cm (simulation)  p0/(8 pi rho nu t)  periodic lattice sum (L = 60)\n")
         for k in range(0, len(t), 5):
@@ -135,6 +122,4 @@ def full(work, v, velocity_file=None):
     ax.set_xlabel("t")
     ax.set_ylabel("V - V_cm")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "impulse2d.png"), dpi=110)
-    plt.close(fig)
+    save_png(fig, os.path.join(out_dir, "impulse2d.png"))

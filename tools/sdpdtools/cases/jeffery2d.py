@@ -27,7 +27,8 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, run, read_rows
+from ..lammps import TOP, data_atoms, run, read_rows
+from ..report import results_dir, save_png
 
 NAME = "jeffery2d"
 SUMMARY = "ellipse (general shape) in shear vs Jeffery's orbit: rate ratio 5 %, half period 3 %"
@@ -51,15 +52,9 @@ def simulate(work, name, a, b, nstrain, L=24.0, dx=0.2, gammadot=GAMMADOT):
 def tip_atom(data):
     """ID of the first boundary particle of the solid (molecule 3): below the tip
     of the major axis (tools/build_suspension --ellipse)."""
-    with open(data) as f:
-        atoms = False
-        for line in f:
-            if line.startswith("Atoms"):
-                atoms = True
-                continue
-            parts = line.split()
-            if atoms and len(parts) >= 6 and parts[1] == "3":
-                return int(parts[0])
+    for words in data_atoms(data):
+        if words[1] == "3":
+            return int(words[0])
     raise RuntimeError(f"{data}: no atom of molecule 3")
 
 
@@ -136,8 +131,7 @@ def full(work, v, runs=None):
         v.check_abs(NAME, 1.0, 0.0, what="the ellipse did not turn by pi")
     else:
         v.check(NAME, t_half, ref_half, 3.0, what="strain to turn by pi, Jeffery pi (A^2+B^2)/(A B)")
-    out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
-    os.makedirs(out_dir, exist_ok=True)
+    out_dir = results_dir(NAME)
     ref = jeffery_theta(s_e, th_e[0], A, B)
     with open(os.path.join(out_dir, "jeffery2d.dat"), "w") as f:
         f.write(f"# ellipse A = {A}, B = {B}: strain  theta (simulation)  theta (Jeffery)  [rad]\n")
@@ -160,6 +154,4 @@ def full(work, v, runs=None):
     ax2.set_xlabel("theta / pi (mod 1)")
     ax2.set_ylabel("-dtheta/dstrain")
     ax2.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "jeffery2d.png"), dpi=110)
-    plt.close(fig)
+    save_png(fig, os.path.join(out_dir, "jeffery2d.png"))

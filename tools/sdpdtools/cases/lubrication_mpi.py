@@ -9,7 +9,7 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, rank_invariance, read_dump_sorted, run, thermo_blocks
+from ..lammps import TOP, data_atoms, rank_invariance, read_dump_sorted, run, thermo_blocks
 
 NAME = "lubrication_mpi"
 SUMMARY = "lubricate/split: momentum to round-off, 1/2/4 ranks identical, implicit = explicit"
@@ -53,12 +53,8 @@ def read_start(data):
             if l.endswith(f"{ax}lo {ax}hi"):
                 lo, hi = map(float, l.split()[:2])
                 box[ax] = hi - lo
-    k = lines.index("Atoms # bond") + 2
     rows = []
-    for l in lines[k:]:
-        p = l.split()
-        if len(p) < 9:
-            break
+    for p in data_atoms(data):
         img = [int(p[6]), int(p[7]), int(p[8])]
         rows.append([int(p[0])] + [float(p[3 + d]) + img[d] * box["xyz"[d]] for d in range(3)])
     rows.sort()

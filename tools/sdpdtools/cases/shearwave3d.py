@@ -2,6 +2,7 @@
 import os
 
 from . import decay
+from ..report import results_dir
 
 NAME = "shearwave3d"
 SUMMARY = "transverse shear-wave decay in 3D against nu k^2 (limit 2 % at the finest n)"
@@ -17,5 +18,5 @@ def full(work, v):
     for form in ("B", "A"):
         res = decay.series(NAME, SCRIPT, [9, 13, 18], os.path.join(work, form), dict(viscous=form))
         decay.verdicts(f"{NAME} form {form}", res, v, limit_pct=2.0)
-        decay.plot(os.path.join(decay.results_dir(NAME), f"shearwave3d_{form}.png"), res,
+        decay.plot(os.path.join(results_dir(NAME), f"shearwave3d_{form}.png"), res,
                    f"Shear wave, 3D bcc lattice, viscous form {form}")

@@ -30,6 +30,7 @@ import subprocess
 import numpy as np
 
 from ..lammps import TOP, run, read_fix_ave_time
+from ..report import results_dir, save_png
 
 NAME = "squeeze3d"
 SUMMARY = "two spheres squeezed together vs Brenner / Jeffrey-Onishi down to s = 0.01 a"
@@ -135,8 +136,7 @@ def full(work, v):
               f"beta_max 1.5: SPH alone {at_gap(g15, sph15, s) / ref:.3f}, corrected with s_c = r_c/2 "
               f"{at_gap(g15, corrected15, s) / ref:.3f} of theory (information)",
               flush=True)
-    out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
-    os.makedirs(out_dir, exist_ok=True)
+    out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "squeeze3d.dat"), "w") as f:
         f.write("# gap/a  lambda = F/(6 pi eta a V): brenner  sph_alone  corrected_sc_rc/2  "
                 "corrected_sc_h/2  sph_alone_beta_max_1.5\n")
@@ -162,6 +162,4 @@ def full(work, v):
     ax.set_xlabel("gap s / a")
     ax.set_ylabel("F / (6 pi eta a V)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "squeeze3d.png"), dpi=110)
-    plt.close(fig)
+    save_png(fig, os.path.join(out_dir, "squeeze3d.png"))

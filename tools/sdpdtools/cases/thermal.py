@@ -4,6 +4,7 @@ import os
 import numpy as np
 
 from ..lammps import TOP, run, read_fix_ave_time
+from ..report import results_dir, save_png
 
 NAME = "thermal"
 SUMMARY = "thermal equilibrium 2D/3D: <v^2> (2 %), velocity kurtosis (2 %), mean density (0.5 %)"
@@ -80,8 +81,4 @@ def full(work, v):
             ax.legend(fontsize=8)
             k += 1
     axes[0].set_ylabel("PDF")
-    fig.tight_layout()
-    out = os.path.join(TOP, "examples", "validation", NAME, "results", "velocity_pdf.png")
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_png(fig, os.path.join(results_dir(NAME), "velocity_pdf.png"))

@@ -35,13 +35,13 @@ at the reference's x_rel, and the strain of the crossing; the open
 trajectory leaves with the reference's final offset y_rel (5 %); for both
 the largest distance of the simulated path from the reference path (0.1 a).
 """
-import math
 import os
 import subprocess
 
 import numpy as np
 
 from ..lammps import TOP, run, read_rows
+from ..report import results_dir, save_png
 from .. import stokes2d
 
 NAME = "two_disks"
@@ -79,21 +79,8 @@ def read_centres(path):
 
 
 def reference(r0, strains):
-    """Stokes relative trajectory from r0 at the given strains (RK4, steps <= 0.05)."""
-    out = [complex(r0)]
-    r = complex(r0)
-    f = lambda z: stokes2d.relative_velocity(z, gammadot=1.0)
-    for s0, s1 in zip(strains[:-1], strains[1:]):
-        n = max(1, int(math.ceil((s1 - s0) / 0.05)))
-        h = (s1 - s0) / n
-        for _ in range(n):
-            k1 = f(r)
-            k2 = f(r + 0.5 * h * k1)
-            k3 = f(r + 0.5 * h * k2)
-            k4 = f(r + h * k3)
-            r += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0
-        out.append(r)
-    return np.array(out)
+    """Stokes relative trajectory from r0 at the given strains (gammadot = 1)."""
+    return stokes2d.trajectory(r0, strains)
 
 
 def path_distance(sim, ref):
@@ -151,8 +138,7 @@ def full(work, v, runs=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     runs = runs or {}
-    out_dir = os.path.join(TOP, "examples", "validation", NAME, "results")
-    os.makedirs(out_dir, exist_ok=True)
+    out_dir = results_dir(NAME)
     fig, ax = plt.subplots(figsize=(7.0, 4.6))
     cases = [(name, dict(offset=o, nstrain=n), "dx = 0.2, box 20") for name, (o, n) in TRAJECTORIES.items()]
     cases.append(("closed_dx0.1", FINE, "dx = 0.1, box 12"))
@@ -176,6 +162,4 @@ def full(work, v, runs=None):
     ax.set_xlabel("x_rel / a (flow direction)")
     ax.set_ylabel("y_rel / a")
     ax.legend(fontsize=7, loc="lower left")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "two_disks.png"), dpi=110)
-    plt.close(fig)
+    save_png(fig, os.path.join(out_dir, "two_disks.png"))
