@@ -332,6 +332,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
       const double sF = (idi + invd2[j]) * Fij;
       double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
       double pt_i = pti, pt_j = pterm[j];
+      double noise_scale = 1.0;
 
       if (SOLIDS && ((solid[i] >= 0) != (solid[j] >= 0))) {
         // fluid-boundary pair: no-slip velocity of the boundary particle and
@@ -341,7 +342,8 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
         const double sgn = i_fluid ? 1.0 : -1.0;
         const double del_fb[3] = {sgn * dx, sgn * dy, sgn * dz};
         double dv[3];
-        SDPD::noslip_relative_velocity(del_fb, bdata[bd], v[fl], beta_max, dv);
+        const double beta = SDPD::noslip_relative_velocity(del_fb, bdata[bd], v[fl], beta_max, dv);
+        if (THERMAL) noise_scale = std::sqrt(beta);
         dvx = sgn * dv[0];
         dvy = sgn * dv[1];
         dvz = sgn * dv[2];
@@ -356,7 +358,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
 
       if (FORM == VISCOUS_B) {
         fpair += pf.viscous_B(sF, dx * dvx + dy * dvy + dz * dvz, inv_r * inv_r);
-        if (THERMAL) fpair += pf.random_B(sF, pair_theta[jj], inv_r);
+        if (THERMAL) fpair += noise_scale * pf.random_B(sF, pair_theta[jj], inv_r);
         fx = fpair * dx;
         fy = fpair * dy;
         fz = fpair * dz;
@@ -370,7 +372,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
           // isotropic friction of form A requires (see the doc page); it belongs
           // to the pair ordered by tag, hence the sign
           SDPD::PairStream rng(useed, step, tag[i], tag[j]);
-          const double amp = (tag[i] < tag[j] ? 1.0 : -1.0) * pf.random_A(sF);
+          const double amp = (tag[i] < tag[j] ? 1.0 : -1.0) * noise_scale * pf.random_A(sF);
           fx += amp * rng.gaussian();
           fy += amp * rng.gaussian();
           if (dim == 3) fz += amp * rng.gaussian();

@@ -28,7 +28,9 @@ enum BoundaryColumn {
 // plane at the surface point s closest to f:
 //   v_f - v_b = beta (v_f - v_s),  beta = min(beta_max, 1 + d_b/d_f),
 //   v_s = V + Omega x (s - R)
-// del_fb = r_f - r_b. Returns d_f (<= 0: f is inside the solid, beta = beta_max).
+// del_fb = r_f - r_b. Returns beta (beta_max when f is inside the solid, d_f <= 0):
+// the pair's friction is beta times that of a fluid pair, so at T > 0 its
+// random force must be sqrt(beta) times larger (fluctuation-dissipation).
 inline double noslip_relative_velocity(const double del_fb[3], const double *b, const double vf[3],
                                        double beta_max, double out[3])
 {
@@ -56,7 +58,7 @@ inline double noslip_relative_velocity(const double del_fb[3], const double *b, 
   double beta = beta_max;
   if (df > 0.0 && 1.0 + db / df < beta_max) beta = 1.0 + db / df;
   for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - vs[d]);
-  return df;
+  return beta;
 }
 
 }    // namespace SDPD

@@ -1,0 +1,206 @@
+"""T1: a free Brownian disk (radius a = 1) in a periodic box of thermal SDPD fluid.
+
+Parameters as validation.md T1: L = 5, nu = 15, kB T = 1, c = 15 v_th (v_th the
+thermal speed of a fluid particle, sqrt(kB T / (rho0 dx^2))), dx = 0.2, 0.125, 0.1.
+The body's centre, velocity and (through one of its boundary particles) rotation
+angle and angular velocity are written every 10 steps.
+
+Checks, each with a standard error from block averages (the run cut into
+BLOCKS contiguous pieces, each many times longer than the fit window):
+- translational diffusion D (slope of the time-origin averaged MSD over
+  t = 4 ... 12 tau, tau = L^2/(4 pi^2 nu) the decay time of the slowest shear
+  mode of the box, by which the velocity correlation has died out) against
+  kB T / (eta K(C)), K(C) = F/(eta V) of the periodic square array of disks
+  (Sangani & Acrivos's dilute series, the B1 reference; C = pi/25) - the 2D
+  counterpart of T2's Stokes-Einstein-Hasimoto law; limit 3 % at the finest dx;
+- the velocity PDF is Maxwell-Boltzmann with the disk's own full mass M = pi:
+  <V_x^2> = kB T (1/M - 1/M_total) (the total momentum of the box is zero, which
+  takes 1/M_total = C/M off the free value), limit 3 % at every dx (independent
+  of dx); the kurtosis <V^4>/<V^2>^2 is printed (Gaussian: 3);
+- rotation: <omega^2> = kB T / I, I = M a^2 / 2 (3 % at every dx); the rotational
+  diffusion D_r (MSD of the angle) is printed beside the unbounded 2D value
+  kB T / (4 pi eta a^2) (periodic images slow the rotation by roughly 1 + C);
+- convergence with resolution: D and D_r at the three spacings are printed; the
+  two finest must agree within 3 %.
+"""
+import math
+import os
+import subprocess
+
+import numpy as np
+
+from ..lammps import TOP, data_atoms, run, read_rows
+from ..report import results_dir, save_png
+
+NAME = "brownian"
+SUMMARY = "T1: Brownian disk: D vs periodic-array drag, Maxwell-Boltzmann velocities with the full mass, dx convergence"
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.brownian")
+BUILDER = os.path.join(TOP, "tools", "build_suspension")
+L, NU, KT = 5.0, 15.0, 1.0
+BLOCKS = 10
+FIT = (4.0, 12.0)       # MSD fit window in units of tau = L^2/(4 pi^2 nu)
+# full runs: (dx, physical time); the cost per time unit grows as dx^-4
+RUNS = ((0.2, 400.0), (0.125, 120.0), (0.1, 60.0))
+
+
+def array_drag(C):
+    """F/(eta V) of a square array of disks, Sangani & Acrivos's dilute series."""
+    return 4 * math.pi / (-0.5 * math.log(C) - 0.738 + C - 0.887 * C ** 2 + 2.039 * C ** 3)
+
+
+def simulate(work, dx, tend, nprocs=1, seed=2468):
+    os.makedirs(work, exist_ok=True)
+    data = os.path.join(work, "data.disk")
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(L), str(L), "--dx", str(dx),
+                    "--rc", str(4.5 * dx), "--radius", "1", "--at", str(L / 2), str(L / 2), "-o", data],
+                   check=True, capture_output=True)
+    atoms = data_atoms(data)
+    tracer = next(int(w[0]) for w in atoms if w[2] == "2")
+    nfluid = sum(w[2] == "1" for w in atoms)
+    run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed),
+        nprocs=nprocs)
+    return trajectory(os.path.join(work, "trajectory.dat"), nfluid * dx * dx + math.pi)
+
+
+def trajectory(path, total_mass):
+    """Columns of trajectory.dat as arrays: t, centre (n, 2), velocity (n, 2),
+    unwrapped rotation angle and angular velocity (from the tracer particle)."""
+    rows = np.array(read_rows(path))
+    t, centre, vel = rows[:, 0], rows[:, 1:3], rows[:, 3:5]
+    arm = rows[:, 5:7] - centre
+    arm -= L * np.round(arm / L)              # the tracer's position is wrapped
+    theta = np.unwrap(np.arctan2(arm[:, 1], arm[:, 0]))
+    rel = rows[:, 7:9] - vel
+    omega = (arm[:, 0] * rel[:, 1] - arm[:, 1] * rel[:, 0]) / np.sum(arm * arm, axis=1)
+    return dict(t=t, x=centre, v=vel, theta=theta[:, None], omega=omega, total_mass=total_mass)
+
+
+def msd(x, maxlag):
+    """Time-origin averaged mean square displacement of the rows of x (n, d) for
+    lags 0 .. maxlag-1 (the FFT form of sum_t |x(t+m) - x(t)|^2 / (n-m))."""
+    n = len(x)
+    out = np.zeros(maxlag)
+    m = np.arange(maxlag)
+    for col in x.T:
+        f = np.fft.rfft(col, 2 * n)
+        acf = np.fft.irfft(f * np.conj(f))[:maxlag] / (n - m)
+        sq = np.concatenate(([0.0], np.cumsum(col * col)))
+        # sum_{t < n-m} x(t)^2 + x(t+m)^2
+        s1 = (sq[n - m] - sq[0] + sq[n] - sq[m]) / (n - m)
+        out += s1 - 2 * acf
+    return out
+
+
+def block_diffusion(t, x, dim, lo, hi):
+    """D = slope of the MSD over lags lo..hi / (2 dim): mean and standard error
+    over BLOCKS contiguous blocks, and the MSD of the whole run."""
+    dt = t[1] - t[0]
+    maxlag = int(math.ceil(hi / dt)) + 1
+    lags = np.arange(maxlag) * dt
+    keep = (lags >= lo) & (lags <= hi)
+    size = len(t) // BLOCKS
+    ds = []
+    for b in range(BLOCKS):
+        m = msd(x[b * size:(b + 1) * size], maxlag)
+        ds.append(np.polyfit(lags[keep], m[keep], 1)[0] / (2 * dim))
+    ds = np.array(ds)
+    return ds.mean(), ds.std(ddof=1) / math.sqrt(BLOCKS), lags, msd(x, maxlag)
+
+
+def block_mean(values):
+    """Mean and standard error over BLOCKS contiguous blocks."""
+    size = len(values) // BLOCKS
+    means = np.array([values[b * size:(b + 1) * size].mean() for b in range(BLOCKS)])
+    return means.mean(), means.std(ddof=1) / math.sqrt(BLOCKS)
+
+
+def analyse(tr):
+    tau = L * L / (4 * math.pi ** 2 * NU)
+    lo, hi = FIT[0] * tau, FIT[1] * tau
+    D, D_se, lags, m = block_diffusion(tr["t"], tr["x"], 2, lo, hi)
+    Dr, Dr_se, _, mr = block_diffusion(tr["t"], tr["theta"], 1, lo, hi)
+    v = tr["v"]
+    v2, v2_se = block_mean(0.5 * np.sum(v * v, axis=1))
+    w2, w2_se = block_mean(tr["omega"] ** 2)
+    kurt = np.mean(v ** 4) / np.mean(v ** 2) ** 2
+    return dict(D=D, D_se=D_se, Dr=Dr, Dr_se=Dr_se, v2=v2, v2_se=v2_se, w2=w2, w2_se=w2_se, kurt=kurt,
+                lags=lags, msd=m, msd_r=mr, v=v, omega=tr["omega"], total_mass=tr["total_mass"])
+
+
+def references(total_mass):
+    C = math.pi / (L * L)
+    M = math.pi
+    return dict(D=KT / (NU * array_drag(C)), v2=KT * (1 / M - 1 / total_mass), w2=KT / (0.5 * M),
+                Dr_free=KT / (4 * math.pi * NU))
+
+
+def check_run(v, label, res, ref, diffusion_limit=3.0):
+    v.check(f"{NAME} {label}", res["v2"], ref["v2"], 3.0, fmt=".5g",
+            what=f"<V_x^2> (+- {100 * res['v2_se'] / res['v2']:.2g}%), Maxwell-Boltzmann with the full disk mass")
+    v.check(f"{NAME} {label}", res["w2"], ref["w2"], 3.0, fmt=".5g",
+            what=f"<omega^2> (+- {100 * res['w2_se'] / res['w2']:.2g}%) = kB T / I")
+    if diffusion_limit:
+        v.check(f"{NAME} {label}", res["D"], ref["D"], diffusion_limit, fmt=".5g",
+                what=f"D (+- {100 * res['D_se'] / res['D']:.2g}%) vs kB T / (eta K(C)), periodic square array")
+    print(f"{NAME} {label}: kurtosis of V {res['kurt']:.3f} (Gaussian 3); D_r {res['Dr']:.5g} +- "
+          f"{res['Dr_se']:.2g}, unbounded kB T/(4 pi eta a^2) {ref['Dr_free']:.5g} (information)", flush=True)
+
+
+def quick(work, v):
+    """dx 0.2 for 20 time units (53 000 steps, ~30 s): the disk's velocity variance
+    against equipartition with its full mass, 8 % (about 3 standard errors
+    here; before the no-slip pairs' random force was scaled by sqrt(beta) the
+    disk was 18 % too cold)."""
+    res = analyse(simulate(work, 0.2, 20.0))
+    ref = references(res["total_mass"])
+    v.check(NAME + "-quick", res["v2"], ref["v2"], 8.0,
+            what=f"<V_x^2> (+- {100 * res['v2_se'] / res['v2']:.2g}%), Maxwell-Boltzmann with the full disk mass")
+
+
+def full(work, v, runs=RUNS):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    out_dir = results_dir(NAME)
+    results = []
+    for dx, tend in runs:
+        res = analyse(simulate(os.path.join(work, f"dx{dx:g}"), dx, tend, nprocs=2))
+        ref = references(res["total_mass"])
+        finest = dx == runs[-1][0]
+        check_run(v, f"dx={dx:g} ({tend:g} time units)", res, ref, diffusion_limit=3.0 if finest else 0)
+        if not finest:
+            print(f"{NAME} dx={dx:g}: D {res['D']:.5g} +- {res['D_se']:.2g} "
+                  f"({100 * (res['D'] / ref['D'] - 1):+.2f}% from kB T/(eta K))", flush=True)
+        results.append((dx, tend, res, ref))
+    (_, _, r1, _), (_, _, r2, _) = results[-2], results[-1]
+    v.check(f"{NAME} convergence", r2["D"], r1["D"], 3.0, fmt=".5g",
+            what=f"D at dx={runs[-1][0]:g} vs dx={runs[-2][0]:g}")
+    with open(os.path.join(out_dir, "brownian.dat"), "w") as f:
+        f.write("# dx  time  D  D_se  D_ref  <Vx^2>  se  ref  <omega^2>  se  ref  D_r  D_r_se  D_r_free  kurtosis\n")
+        for dx, tend, res, ref in results:
+            f.write(f"{dx:g} {tend:g} {res['D']:.6g} {res['D_se']:.3g} {ref['D']:.6g} {res['v2']:.6g} "
+                    f"{res['v2_se']:.3g} {ref['v2']:.6g} {res['w2']:.6g} {res['w2_se']:.3g} {ref['w2']:.6g} "
+                    f"{res['Dr']:.6g} {res['Dr_se']:.3g} {ref['Dr_free']:.6g} {res['kurt']:.4f}\n")
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    for dx, tend, res, ref in results:
+        axes[0].plot(res["lags"], res["msd"] / 4, label=f"dx = {dx:g}")
+        axes[1].plot(res["lags"], res["msd_r"] / 2, label=f"dx = {dx:g}")
+        s = math.sqrt(ref["v2"])
+        hist, edges = np.histogram(res["v"].ravel() / s, bins=60, range=(-4.5, 4.5), density=True)
+        axes[2].semilogy(0.5 * (edges[1:] + edges[:-1]), hist, ".", label=f"dx = {dx:g}")
+    tau = L * L / (4 * math.pi ** 2 * NU)
+    lags = results[-1][2]["lags"]
+    axes[0].plot(lags, results[-1][3]["D"] * lags, "k--", label="kB T t / (eta K(C))")
+    axes[1].plot(lags, results[-1][3]["Dr_free"] * lags, "k:", label="kB T t / (4 pi eta a^2), unbounded")
+    for ax in axes[:2]:
+        ax.axvspan(FIT[0] * tau, FIT[1] * tau, color="0.9")
+        ax.set_xlabel("t")
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("MSD / 4")
+    axes[1].set_ylabel("angle MSD / 2")
+    g = np.linspace(-4.5, 4.5, 200)
+    axes[2].semilogy(g, np.exp(-g * g / 2) / math.sqrt(2 * math.pi), "k-", label="Maxwell-Boltzmann, mass M")
+    axes[2].set_ylim(1e-5, 1)
+    axes[2].set_xlabel("V_x / sqrt(kB T (1/M - 1/M_total))")
+    axes[2].legend(fontsize=8)
+    save_png(fig, os.path.join(out_dir, "brownian.png"))
