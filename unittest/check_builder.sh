@@ -34,6 +34,48 @@ expect_error "above the lattice packing limit" --box 8 8 --dx 0.1 --rc 0.45 --co
   -o data.hex > /dev/null || { echo "FAIL: hex lattice at phi = 0.687"; exit 1; }
 "$b" --dim 2 --box 22.2 22.2 --dx 0.3 --rc 0.9 --radius 1 --count 100 --lattice hex \
   -o data.hexp > /dev/null || { echo "FAIL: periodic hex lattice"; exit 1; }
+# a disordered start at phi = 0.589: hard-disk Monte Carlo from the rows keeps every
+# gap >= 0.1 and the disks inside the channel, and moves them off the rows
+"$b" --dim 2 --box 16 16 --dx 0.2 --rc 0.9 --radius 1 --count 48 --lattice hex --walls --gap 0.1 \
+  -o data.rows > /dev/null
+"$b" --dim 2 --box 16 16 --dx 0.2 --rc 0.9 --radius 1 --count 48 --lattice hex --walls --gap 0.1 \
+  --mc-sweeps 300 --seed 5 -o data.mc > /dev/null || { echo "FAIL: --mc-sweeps"; exit 1; }
+/usr/bin/python3 - data.rows data.mc <<'PY' || exit 1
+import sys
+import numpy as np
+def centres(path):
+    rows = [l.split() for l in open(path)]
+    start = next(k for k, w in enumerate(rows) if w and w[0] == "Atoms") + 2
+    atoms = np.array([[float(w[1]), float(w[3]), float(w[4])] for w in rows[start:] if len(w) >= 6
+                      and w[2] == "2"])
+    out = []
+    for m in sorted(set(atoms[:, 0])):
+        if m <= 2:
+            continue                     # the walls
+        p = atoms[atoms[:, 0] == m, 1:]
+        ref = p[0]
+        d = p - ref
+        d[:, 0] -= 16.0 * np.round(d[:, 0] / 16.0)
+        out.append((ref + d.mean(axis=0)) % [16.0, 1e9])
+    return np.array(out)
+rows, mc = centres(sys.argv[1]), centres(sys.argv[2])
+gaps = []
+for i in range(len(mc)):
+    d = mc - mc[i]
+    d[:, 0] -= 16.0 * np.round(d[:, 0] / 16.0)
+    r = np.hypot(d[:, 0], d[:, 1])
+    r[i] = np.inf
+    gaps.append(r.min() - 2.0)
+wall = min(mc[:, 1].min() - 1.0, 16.0 - 1.0 - mc[:, 1].max())
+# centres that still sit on a row of the lattice (within 0.05 in y)
+ys = np.unique(np.round(rows[:, 1], 6))
+on_rows = np.mean([np.abs(ys - y).min() < 0.05 for y in mc[:, 1]])
+print(f"min gap {min(gaps):.4f}, min wall gap {wall:.4f}, fraction still on a row {on_rows:.2f}")
+ok = len(mc) == 48 and min(gaps) >= 0.1 - 1e-6 and wall >= 0.1 - 1e-6 and on_rows < 0.5
+sys.exit(0 if ok else 1)
+PY
+[ $? -eq 0 ] || { echo "FAIL: disordered start"; exit 1; }
+expect_error "needs --lattice" --box 16 16 --dx 0.2 --rc 0.9 --count 10 --mc-sweeps 10
 # ellipses: every boundary particle's nearest surface point lies on the ellipse,
 # along its unit outward normal, at the layer depth; the inertia file holds the
 # full ellipse (M = rho0 pi A B, I_zz = M (A^2 + B^2)/4), and fix rigid reads it
