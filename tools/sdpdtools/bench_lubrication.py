@@ -95,7 +95,7 @@ def smallest_stable(work, data, strain, tag, make_vars, limit):
     """Double N from 1 until the run completes (no overlap, no lost atoms, finite stress)."""
     n = 1
     while n <= limit:
-        r = dense_run(work, data, f"{tag}{n}", strain, init="keep", **make_vars(n))
+        r = dense_run(work, data, f"{tag}{n}", strain, **make_vars(n))
         if r is not None:
             return n, r
         n *= 2
@@ -107,24 +107,46 @@ def dense(work, out, name, strain=0.05):
     pre = os.path.join(work, "data.presheared")
     if not os.path.exists(pre) and dense_run(work, data0, "preshear", 1.0, save=pre, dosave=1) is None:
         raise RuntimeError("the pre-shear run with splitting failed")
-    split = dense_run(work, pre, "split", strain, init="keep")
+    compare(work, out, name, pre, strain, "", init="keep")
+
+
+def contact(work, out, name, strain=0.02):
+    """The same suspension in a disordered hard-disk state with gaps down to
+    0.002 a (Monte Carlo from the rows, tools/build_suspension --mc-sweeps): the
+    near-contact gaps of a strongly sheared dense suspension, which pre-shearing
+    here does not reach in affordable time (the gaps close as s^-1/2 grows
+    linearly with strain)."""
+    os.makedirs(work, exist_ok=True)
+    data = os.path.join(work, "data.contact")
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", "16", "16", "--dx", "0.2",
+                    "--rc", "0.9", "--radius", "1", "--count", "48", "--lattice", "hex", "--walls",
+                    "--gap", "0.002", "--mc-sweeps", "2000", "--seed", "11", "-o", data],
+                   check=True, capture_output=True)
+    compare(work, out, name, data, strain, "contact-", init="ramp")
+
+
+def compare(work, out, name, data, strain, prefix, init):
+    """Splitting at the fluid time step against fully explicit integration at
+    dt/N and in-step explicit sub-stepping, from the state in data."""
+    split = dense_run(work, data, prefix + "split", strain, init=init)
     if split is None:
         raise RuntimeError("the splitting run failed")
     loop, stage, log = split
     steps = int(re.findall(r"for (\d+) steps", log)[-1])
     out(f"BENCH {name} splitting np1 wall time for {strain} strain: {loop:.2f} s ({steps} steps)")
     out(f"BENCH {name} splitting mean sweeps per step: {last_thermo(log, 'f_lub[1]'):.3g} count")
+    out(f"BENCH {name} splitting minimum gap at the end: {last_thermo(log, 'f_lub[6]'):.3g} a")
     out(f"RATIO {name} lubrication stage share of the step: {100 * stage / loop:.1f} %")
-    n, r = smallest_stable(work, pre, strain, "explicit-dt",
-                           lambda n: dict(mode="explicit", nsub=1, dtdiv=n), 128)
+    n, r = smallest_stable(work, data, strain, prefix + "explicit-dt",
+                           lambda n: dict(mode="explicit", nsub=1, dtdiv=n, init=init), 512)
     if n is None:
-        out(f"RATIO {name} fully explicit (dt/N) unstable up to N = 128: speed-up of splitting > "
-            f"{128 * steps * loop / steps / loop:.0f} (estimated from the step cost)")
+        out(f"RATIO {name} fully explicit (dt/N) unstable up to N = 512: speed-up of splitting > "
+            f"{512 * steps * loop / steps / loop:.0f} (estimated from the step cost)")
     else:
         out(f"BENCH {name} fully explicit smallest stable N (time step dt/N): {n} count")
         out(f"RATIO {name} speed-up of splitting over fully explicit at dt/{n}: {r[0] / loop:.2f}")
-    n, r = smallest_stable(work, pre, strain, "explicit-sub",
-                           lambda n: dict(mode="explicit", nsub=n), 65536)
+    n, r = smallest_stable(work, data, strain, prefix + "explicit-sub",
+                           lambda n: dict(mode="explicit", nsub=n, init=init), 65536)
     if n is not None:
         out(f"BENCH {name} in-step explicit sub-stepping smallest stable count: {n} count")
         out(f"RATIO {name} speed-up of splitting over in-step sub-stepping at {n}: {r[0] / loop:.2f}")

@@ -72,6 +72,7 @@ def einstein(work, dx):
 
 
 def simulate(work, dx, tend, nprocs=1, seed=2468):
+    """Run (or reuse the finished run in work with the same tend) and read it."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.disk")
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(L), str(L), "--dx", str(dx),
@@ -80,9 +81,21 @@ def simulate(work, dx, tend, nprocs=1, seed=2468):
     atoms = data_atoms(data)
     tracer = next(int(w[0]) for w in atoms if w[2] == "2")
     nfluid = sum(w[2] == "1" for w in atoms)
-    run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed),
-        nprocs=nprocs)
+    if not finished_run(work, tend):
+        run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed),
+            nprocs=nprocs)
     return trajectory(os.path.join(work, "trajectory.dat"), nfluid * dx * dx + math.pi)
+
+
+def finished_run(work, tend):
+    """work holds a completed run that reached time tend"""
+    log, traj = os.path.join(work, "log.lammps"), os.path.join(work, "trajectory.dat")
+    if not (os.path.exists(log) and os.path.exists(traj)) or "Total wall time" not in open(log).read():
+        return False
+    with open(traj, "rb") as f:
+        f.seek(max(0, os.path.getsize(traj) - 400))
+        last = f.read().decode().strip().splitlines()[-1].split()
+    return abs(float(last[0]) - tend) < 0.01 * tend
 
 
 def trajectory(path, total_mass):
