@@ -82,21 +82,33 @@ def dense_data(work):
 
 
 def dense_run(work, data, tag, strain, **variables):
-    """One run of the M2 input; returns (loop seconds, stage seconds, log) or None if it failed."""
+    """One run of the M2 input; returns (loop seconds, stage seconds, log, mean wall
+    stress, final minimum gap) or None if it failed."""
+    from .shear import read_stress
     wd = os.path.join(work, tag)
     try:
         log = run(CONFINED, wd, dict(data=data, nstrain=strain, skip=0.0, **variables))
     except RuntimeError:
         return None
-    return loop_seconds(log), last_thermo(log, "f_lub[8]"), log
+    rows = read_stress(os.path.join(wd, "stress.dat"))
+    return loop_seconds(log), last_thermo(log, "f_lub[8]"), log, float(rows[:, 2].mean()), float(rows[-1, 4])
 
 
-def smallest_stable(work, data, strain, tag, make_vars, limit):
-    """Double N from 1 until the run completes (no overlap, no lost atoms, finite stress)."""
+def agrees(r, ref):
+    """A run that completed is only stable if it gives the converged result: the
+    mean wall stress within 5 % and the final minimum gap within 20 % of the
+    reference run's (an unstable explicit run can survive by throwing the
+    nearest pairs apart)."""
+    return (r is not None and math.isfinite(r[3]) and abs(r[3] - ref[3]) <= 0.05 * abs(ref[3])
+            and abs(r[4] - ref[4]) <= 0.2 * ref[4])
+
+
+def smallest_stable(work, data, strain, tag, make_vars, limit, ref):
+    """Double N from 1 until the run completes and agrees with ref."""
     n = 1
     while n <= limit:
         r = dense_run(work, data, f"{tag}{n}", strain, **make_vars(n))
-        if r is not None:
+        if agrees(r, ref):
             return n, r
         n *= 2
     return None, None
@@ -131,14 +143,15 @@ def compare(work, out, name, data, strain, prefix, init):
     split = dense_run(work, data, prefix + "split", strain, init=init)
     if split is None:
         raise RuntimeError("the splitting run failed")
-    loop, stage, log = split
+    loop, stage, log, sigma, gap = split
     steps = int(re.findall(r"for (\d+) steps", log)[-1])
     out(f"BENCH {name} splitting np1 wall time for {strain} strain: {loop:.2f} s ({steps} steps)")
     out(f"BENCH {name} splitting mean sweeps per step: {last_thermo(log, 'f_lub[1]'):.3g} count")
-    out(f"BENCH {name} splitting minimum gap at the end: {last_thermo(log, 'f_lub[6]'):.3g} a")
+    out(f"BENCH {name} splitting mean wall stress {sigma:.4g}, minimum gap at the end {gap:.3g} a "
+        f"(explicit runs count as stable when they agree: stress 5 %, gap 20 %)")
     out(f"RATIO {name} lubrication stage share of the step: {100 * stage / loop:.1f} %")
     n, r = smallest_stable(work, data, strain, prefix + "explicit-dt",
-                           lambda n: dict(mode="explicit", nsub=1, dtdiv=n, init=init), 512)
+                           lambda n: dict(mode="explicit", nsub=1, dtdiv=n, init=init), 512, split)
     if n is None:
         out(f"RATIO {name} fully explicit (dt/N) unstable up to N = 512: speed-up of splitting > "
             f"{512 * steps * loop / steps / loop:.0f} (estimated from the step cost)")
@@ -146,7 +159,7 @@ def compare(work, out, name, data, strain, prefix, init):
         out(f"BENCH {name} fully explicit smallest stable N (time step dt/N): {n} count")
         out(f"RATIO {name} speed-up of splitting over fully explicit at dt/{n}: {r[0] / loop:.2f}")
     n, r = smallest_stable(work, data, strain, prefix + "explicit-sub",
-                           lambda n: dict(mode="explicit", nsub=n, init=init), 65536)
+                           lambda n: dict(mode="explicit", nsub=n, init=init), 65536, split)
     if n is not None:
         out(f"BENCH {name} in-step explicit sub-stepping smallest stable count: {n} count")
         out(f"RATIO {name} speed-up of splitting over in-step sub-stepping at {n}: {r[0] / loop:.2f}")

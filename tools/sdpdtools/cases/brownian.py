@@ -212,10 +212,10 @@ def full(work, v, runs=RUNS):
         ref["D_einstein"] = einstein(os.path.join(wd, "drag"), dx)
         check_run(v, f"dx={dx:g} ({tend:g} time units)", res, ref)
         results.append((dx, tend, res, ref))
-    dx, tend, res, ref = results[0]
-    se = res["D_se"] / res["D"]
-    v.check(f"{NAME} dx={dx:g}", res["D"], ref["D_einstein"], 300 * se, fmt=".5g",
-            what=f"D (+- {100 * se:.2g}%) vs the Einstein relation kB T/(eta K_dx), limit 3 standard errors")
+    for dx, tend, res, ref in results:
+        se = res["D_se"] / res["D"]
+        v.check(f"{NAME} dx={dx:g}", res["D"], ref["D_einstein"], 300 * se, fmt=".5g",
+                what=f"D (+- {100 * se:.2g}%) vs the Einstein relation kB T/(eta K_dx), limit 3 standard errors")
     for (dx1, _, r1, _), (dx2, _, r2, _) in zip(results, results[1:]):
         v.check_abs(f"{NAME} convergence", r2["D"] - r1["D"], 2 * math.hypot(r1["D_se"], r2["D_se"]),
                     what=f"D(dx={dx2:g}) - D(dx={dx1:g}), limit 2 combined standard errors")
