@@ -54,6 +54,12 @@ def last_thermo(log, column):
     return float(thermo_blocks(log)[-1][column][-1])
 
 
+def per_strain(result):
+    """Wall time per strain unit of a dense_run result (the runs' step counts are
+    rounded up to multiples of 200, so equal strains are not exactly equal)."""
+    return result[0] / last_thermo(result[2], "v_strain")
+
+
 def scaling(work, count, steps=50):
     wd = os.path.join(work, "lub-scaling", str(count))
     os.makedirs(wd, exist_ok=True)
@@ -157,12 +163,14 @@ def compare(work, out, name, data, strain, prefix, init):
             f"{512 * steps * loop / steps / loop:.0f} (estimated from the step cost)")
     else:
         out(f"BENCH {name} fully explicit smallest stable N (time step dt/N): {n} count")
-        out(f"RATIO {name} speed-up of splitting over fully explicit at dt/{n}: {r[0] / loop:.2f}")
+        out(f"RATIO {name} speed-up of splitting over fully explicit at dt/{n} (wall time per strain unit): "
+            f"{per_strain(r) / per_strain(split):.2f}")
     n, r = smallest_stable(work, data, strain, prefix + "explicit-sub",
                            lambda n: dict(mode="explicit", nsub=n, init=init), 65536, split)
     if n is not None:
         out(f"BENCH {name} in-step explicit sub-stepping smallest stable count: {n} count")
-        out(f"RATIO {name} speed-up of splitting over in-step sub-stepping at {n}: {r[0] / loop:.2f}")
+        out(f"RATIO {name} speed-up of splitting over in-step sub-stepping at {n} (wall time per strain "
+            f"unit): {per_strain(r) / per_strain(split):.2f}")
 
 
 def sweep_run(work, count, box, tol, strain=1.0, skip=0.5):
