@@ -53,22 +53,32 @@ def sound_speed(dx):
     return 15.0 * math.sqrt(KT / (dx * dx))
 
 
-def einstein(work, dx):
+def einstein(work, dx, thermal=False):
     """kB T / (eta K_dx): D that the Einstein relation gives with the drag K_dx
-    this model has at this dx (T = 0, a fixed disk in the same periodic box, flow
-    driven by a body force, as B1), so that D itself tests the thermal scheme
-    and K_dx / K(C) the discretisation."""
+    this model has at this dx (a fixed disk in the same periodic box, flow
+    driven by a body force g on the fluid, as B1), so that D itself tests the
+    thermal scheme and K_dx / K(C) the discretisation. T = 0 by default (mean
+    velocity 0.01); thermal: at kB T = 1 (mean velocity 0.36, Re 0.05), 100 time
+    units in 40 blocks, K from the exact mean drag g (M_fluid + M_disk) and the
+    block-mean velocity; returns (D, standard error) then."""
     from . import drag2d
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.drag")
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(L), str(L), "--dx", str(dx),
                     "--rc", str(4.5 * dx), "--radius", "1", "--count", "1", "--lattice", "-o", data],
                    check=True, capture_output=True)
-    g = 0.18                                  # mean velocity ~0.01
+    g = 6.0 if thermal else 0.18
+    extra = dict(T=KT, tend=100.0, nblk=40) if thermal else dict(tend=1.5)
     run(drag2d.SCRIPT, work, dict(data=data, L=L, dx=dx, g=g, eta=NU, c=sound_speed(dx), beta_max=BETA_MAX,
-                                  tend=1.5))
-    V, F_disk = np.array(read_rows(os.path.join(work, "drag.dat")))[-1, 1:3]
-    return KT / (NU * (F_disk + g * math.pi) / (NU * V))
+                                  **extra))
+    rows = np.array(read_rows(os.path.join(work, "drag.dat")))
+    if not thermal:
+        V, F_disk = rows[-1, 1:3]
+        return KT / (NU * (F_disk + g * math.pi) / (NU * V))
+    total_mass = sum(w[2] == "1" for w in data_atoms(data)) * dx * dx + math.pi
+    V = rows[4:, 1]                            # the first 10 time units settle the flow
+    D = KT * V / (g * total_mass)
+    return D.mean(), D.std(ddof=1) / math.sqrt(len(D))
 
 
 def simulate(work, dx, tend, nprocs=1, seed=2468):
@@ -212,6 +222,12 @@ def full(work, v, runs=RUNS):
         ref["D_einstein"] = einstein(os.path.join(wd, "drag"), dx)
         check_run(v, f"dx={dx:g} ({tend:g} time units)", res, ref)
         results.append((dx, tend, res, ref))
+    dx, tend, res, ref = results[0]
+    D_T, D_T_se = einstein(os.path.join(work, f"dx{dx:g}", "drag-thermal"), dx, thermal=True)
+    se = math.hypot(res["D_se"] / res["D"], D_T_se / D_T)
+    v.check(f"{NAME} dx={dx:g}", res["D"], D_T, 300 * se, fmt=".5g",
+            what=f"D vs the Einstein relation with the drag at kB T = 1, kB T/(eta K_dx(T)) (+- {100 * D_T_se / D_T:.2g}%), "
+                 "limit 3 combined standard errors")
     for dx, tend, res, ref in results:
         se = res["D_se"] / res["D"]
         v.check(f"{NAME} dx={dx:g}", res["D"], ref["D_einstein"], 300 * se, fmt=".5g",
