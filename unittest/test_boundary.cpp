@@ -1,0 +1,79 @@
+// The no-slip boundary velocity of sdpd_boundary.h (method.md 2).
+#include "sdpd_boundary.h"
+
+#include <gtest/gtest.h>
+#include <cmath>
+
+namespace {
+using namespace SDPD;
+
+// a disk of radius a at R = 0 spinning at W about z and moving at V; record of
+// a boundary particle at rb
+void disk_record(double a, const double rb[3], const double V[3], double W, double rec[B_NCOL])
+{
+  for (int c = 0; c < B_NCOL; c++) rec[c] = 0.0;
+  for (int d = 0; d < 3; d++) {
+    rec[B_CENTER + d] = -rb[d];    // R - r_b
+    rec[B_VEL + d] = V[d];
+  }
+  rec[B_RADIUS] = a;
+  rec[B_OMEGA + 2] = W;
+}
+}    // namespace
+
+// f at distance d_f outside the surface, b at depth d_b inside, both on the
+// same ray: beta = 1 + d_b/d_f, and the straight line from v_b (at -d_b) to
+// v_f (at +d_f) passes through the rigid-body velocity at the surface point
+TEST(NoslipVelocity, ExtrapolatesToTheSurfaceVelocity)
+{
+  const double a = 1.0, df = 0.3, db = 0.2;
+  const double rb[3] = {a - db, 0.0, 0.0}, rf[3] = {a + df, 0.0, 0.0};
+  const double V[3] = {0.1, -0.2, 0.0}, W = 0.5, vf[3] = {0.7, 0.4, 0.0};
+  double rec[B_NCOL], out[3];
+  disk_record(a, rb, V, W, rec);
+  const double del[3] = {rf[0] - rb[0], rf[1] - rb[1], rf[2] - rb[2]};
+  const double beta = noslip_relative_velocity(del, rec, vf, 10.0, out);
+  EXPECT_NEAR(beta, 1.0 + db / df, 1e-14);
+  const double vs[3] = {V[0], V[1] + W * a, 0.0};    // V + Omega x (s - R), s = (a, 0)
+  for (int d = 0; d < 3; d++) {
+    EXPECT_NEAR(out[d], beta * (vf[d] - vs[d]), 1e-14);
+    const double vb = vf[d] - out[d];
+    const double at_surface = vb + (vf[d] - vb) * db / (db + df);
+    EXPECT_NEAR(at_surface, vs[d], 1e-14);
+  }
+}
+
+// the cap, and a fluid particle inside the solid, both give beta_max
+TEST(NoslipVelocity, CapAndInside)
+{
+  const double a = 1.0, V[3] = {0.0, 0.0, 0.0}, vf[3] = {1.0, 0.0, 0.0};
+  const double rb[3] = {0.5, 0.0, 0.0};
+  double rec[B_NCOL], out[3];
+  disk_record(a, rb, V, 0.0, rec);
+  const double near_del[3] = {1.01 - 0.5, 0.0, 0.0};    // d_b/d_f = 50
+  EXPECT_DOUBLE_EQ(noslip_relative_velocity(near_del, rec, vf, 1.5, out), 1.5);
+  EXPECT_DOUBLE_EQ(out[0], 1.5);
+  const double inside_del[3] = {0.95 - 0.5, 0.0, 0.0};
+  EXPECT_DOUBLE_EQ(noslip_relative_velocity(inside_del, rec, vf, 1.5, out), 1.5);
+}
+
+// a wall plane y = 0 (normal +y): d_f is the height of f, d_b the depth of b,
+// and the result does not depend on where along the wall b sits
+TEST(NoslipVelocity, WallPlane)
+{
+  double rec[B_NCOL] = {0.0};
+  rec[B_RADIUS] = -1.0;
+  rec[B_NORMAL + 1] = 1.0;
+  rec[B_DEPTH] = 0.25;
+  rec[B_VEL] = 0.3;
+  const double vf[3] = {1.0, 0.2, 0.0};
+  double out1[3], out2[3];
+  const double del1[3] = {0.0, 0.5 + 0.25, 0.0}, del2[3] = {0.4, 0.5 + 0.25, 0.0};
+  const double b1 = noslip_relative_velocity(del1, rec, vf, 10.0, out1);
+  rec[B_CENTER] = -0.4;    // the second particle sits 0.4 further along x
+  const double b2 = noslip_relative_velocity(del2, rec, vf, 10.0, out2);
+  EXPECT_NEAR(b1, 1.0 + 0.25 / 0.5, 1e-14);
+  EXPECT_NEAR(b2, b1, 1e-14);
+  for (int d = 0; d < 3; d++) EXPECT_NEAR(out1[d], out2[d], 1e-14);
+  EXPECT_NEAR(out1[0], b1 * (1.0 - 0.3), 1e-14);
+}
