@@ -48,5 +48,18 @@ slopes = [math.log(vr[k + 1] / vr[k]) / math.log(gaps[k + 1] / gaps[k]) for k in
 expect(all(abs(s - 1.5) < 0.15 for s in slopes) and all(x > 0 for x in vr),
        f"extensional axis: separation speed ~ gap^p, p = {slopes[0]:.3f}, {slopes[1]:.3f} (1.5)")
 
+# squeeze: two disks pushed together; the Reynolds lubrication integral for two
+# cylinders gives 3 sqrt(2) pi (a/2s)^(3/2) per unit relative speed, the form
+# A1 (2a/s)^(3/2) + A2 (2a/s)^(1/2) per unit speed of each disk
+near = lambda g: 3 * math.pi * math.sqrt(2) / 4 * (2 / g) ** 1.5 + 231 * math.pi * math.sqrt(2) / 80 * (2 / g) ** 0.5
+for g in (0.3, 0.01):
+    F, res = stokes2d.squeeze_force(g, residual=True)
+    F2 = stokes2d.squeeze_force(g, nterms=int(1.6 * max(30, 20 / g ** 0.5)))
+    expect(res < 1e-5 and abs(F2 - F) < 1e-9 * F, f"squeeze at gap {g}: residual {res:.2g}, more terms {F2 - F:.2g}")
+F = stokes2d.squeeze_force(0.01)
+expect(abs(F / near(0.01) - 1) < 0.005, f"squeeze at gap 0.01: {F:.6g} vs near field {near(0.01):.6g}")
+expect(stokes2d.squeeze_force(0.5) < stokes2d.squeeze_force(0.3) < stokes2d.squeeze_force(0.1),
+       "squeeze force grows as the gap closes")
+
 print("stokes2d: OK" if not fails else f"stokes2d: {len(fails)} FAILED")
 sys.exit(1 if fails else 0)

@@ -1,6 +1,8 @@
 """Two force- and torque-free disks in unbounded simple shear u = (gammadot y, 0),
 Stokes flow: the reference for the relative trajectories of validation case M1
-(two_disks), computed independently of the SPH model by multipole collocation.
+(two_disks), computed independently of the SPH model by multipole collocation;
+and (squeeze_force) two disks pushed towards each other, the reference of
+squeeze2d.
 
 Every 2D Stokes flow is u + i v = phi(z) - z conj(phi'(z)) + conj(psi(z)) with
 phi, psi analytic (Goursat). The disturbance of disk m is written with
@@ -107,3 +109,63 @@ def trajectory(r0, times, radii=(1.0, 1.0), gammadot=1.0, max_step=0.05):
             r += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0
         out.append(r)
     return np.array(out)
+
+
+def _stokeslet(z, c, a):
+    """Velocity of the unit log coefficient A of disk c at points z: phi = A log zeta,
+    psi = conj(A) log zeta (the only single-valued pair), i.e. a 2D Stokeslet of
+    force F = -8 pi eta A on the fluid; columns for Re A and Im A."""
+    zeta = (z - c) / a
+    ratio = zeta / np.conj(zeta)
+    return [2 * np.log(abs(zeta)) - ratio, 2j * np.log(abs(zeta)) + 1j * ratio]
+
+
+def squeeze_force(gap, radius=1.0, nterms=None, npoints=None, residual=False):
+    """Two equal disks approaching each other along x at unit speed each (relative
+    speed 2) in unbounded fluid at rest, free to rotate: the force on each
+    (along the line of centres, against the motion), in units of eta V. The
+    disks carry equal and opposite Stokeslets (log terms), so the flow decays at
+    infinity; symmetry gives A_2 = -A_1. With residual=True also the largest
+    no-slip error between the collocation points, relative to V."""
+    if gap <= 0:
+        raise ValueError(f"stokes2d: overlapping disks (gap {gap:g})")
+    nterms = nterms or int(min(400, max(30, 20 * (radius / gap) ** 0.5)))
+    npoints = npoints or 4 * nterms + 8
+    d = 2 * radius + gap
+    centres = np.array([-d / 2, d / 2], dtype=complex)
+    speeds = np.array([1.0, -1.0])
+    theta = 2 * np.pi * (np.arange(npoints) + 0.5) / npoints
+    per_disk = 4 * nterms - 2
+    nunk = 2 * per_disk + 2 + 2          # multipoles, Re/Im A_1 (A_2 = -A_1), Omega_1, Omega_2
+    rows, rhs = [], []
+    for k in range(2):
+        z = centres[k] + radius * np.exp(1j * theta)
+        block = np.zeros((npoints, nunk), dtype=complex)
+        for m in range(2):
+            block[:, m * per_disk:(m + 1) * per_disk] = np.array(_columns(z, centres[m], radius, nterms)).T
+            sign = 1.0 if m == 0 else -1.0
+            for col, values in enumerate(_stokeslet(z, centres[m], radius)):
+                block[:, 2 * per_disk + col] += sign * values
+        block[:, 2 * per_disk + 2 + k] = -1j * (z - centres[k])    # -i Omega_k (z - c_k)
+        rows.append(block)
+        rhs.append(np.full(npoints, speeds[k], dtype=complex))
+    M = np.vstack(rows)
+    b = np.concatenate(rhs)
+    sol, *_ = np.linalg.lstsq(np.vstack([M.real, M.imag]), np.concatenate([b.real, b.imag]), rcond=None)
+    # disk 1 exerts -8 pi eta A_1 on the fluid, so the fluid pushes it with
+    # 8 pi eta A_1: against its motion (+x), hence -8 pi Re A_1 > 0
+    force = -8 * np.pi * sol[2 * per_disk]
+    if not residual:
+        return force
+    worst = 0.0
+    for k in range(2):
+        z = centres[k] + radius * np.exp(2j * np.pi * np.arange(2000) / 2000)
+        u = np.zeros_like(z)
+        for m in range(2):
+            u += np.array(_columns(z, centres[m], radius, nterms)).T @ sol[m * per_disk:(m + 1) * per_disk]
+            sign = 1.0 if m == 0 else -1.0
+            cols = _stokeslet(z, centres[m], radius)
+            u += sign * (cols[0] * sol[2 * per_disk] + cols[1] * sol[2 * per_disk + 1])
+        rigid = speeds[k] + 1j * sol[2 * per_disk + 2 + k] * (z - centres[k])
+        worst = max(worst, float(np.max(abs(u - rigid))))
+    return force, worst

@@ -1,0 +1,134 @@
+"""B4 in 2D: two disks squeezed along their line of centres at constant speed.
+
+Radius a = 1, each disk moves at V towards the other (relative speed 2V),
+Re = rho 2V a/eta = 0.1, Ma = V/c = 0.025, periodic box 20 x 14, dx = 0.2
+(h = 0.3, r_c = 0.9) and 0.1, the pair's default beta_max 1.5, from s = 2 a to
+0.01 a. Reference: the exact Stokes force on two disks approaching each other in
+unbounded fluid, computed here (tools/sdpdtools/stokes2d.squeeze_force:
+multipoles plus equal and opposite Stokeslets, converged to 1e-12; it tends to
+the near-field form A1 (2a/s)^(3/2) + A2 (2a/s)^(1/2) of fix lubricate/split,
+ratio 0.998 at s = 0.01 a), in units of eta V per unit length.
+
+The motion is prescribed, so the fluid never feels the correction: the runs
+have fix lubricate/split on (default s_c = r_c/2), and the force of SPH alone
+is the total minus the known correction, so one run gives both, and the
+difference between the total and SPH alone checks the fix's 2D formula.
+
+Measured (session 5): SPH alone follows the exact force to within 1 % down to
+s ~ 1 a at dx = 0.2 and ~0.6 a at dx = 0.1, and falls below further in (-28 %
+at r_c/2 = 0.45 a, dx = 0.2): in 2D SPH does not carry the squeeze down to
+r_c/2 as in 3D with beta_max 10. With the correction from the default s_c the
+total is within 3.2 % of the exact force for s <= 0.2 a (-11 % at 0.3 a, -28 %
+at s_c): the squeeze is not counted twice. Checks: the corrected force within
+5 % for 0.01 <= s <= 0.2 (dx = 0.2 and 0.1); SPH alone within 5 % for
+1 <= s <= 1.4 at dx = 0.2 (0.6 ... 1.4 at dx = 0.1), where the periodic images
+and the start-up of the 2D flow (the motion starts at s = 2) stay small.
+"""
+import math
+import os
+import subprocess
+
+import numpy as np
+
+from ..lammps import TOP, run, read_fix_ave_time
+from ..report import results_dir, save_png
+from .. import stokes2d
+
+NAME = "squeeze2d"
+SUMMARY = "two disks squeezed together vs the exact 2D Stokes force, with the lubrication correction"
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.squeeze2d")
+BUILDER = os.path.join(TOP, "tools", "build_suspension")
+A1, A2 = 3 * math.pi * math.sqrt(2) / 4, 231 * math.pi * math.sqrt(2) / 80
+
+
+def near_field(s):
+    return A1 * (2.0 / s) ** 1.5 + A2 * (2.0 / s) ** 0.5
+
+
+def correction(s, sc):
+    """F^lub(s) - F^lub(s_c) of fix lubricate/split for equal disks, units of eta V."""
+    return max(0.0, near_field(s) - near_field(sc)) if s < sc else 0.0
+
+
+def squeeze_run(work, box, centres, dx, s0, s1, nprocs=2):
+    wd = os.path.join(work, f"dx{dx:g}")
+    os.makedirs(wd, exist_ok=True)
+    data = os.path.join(wd, "data.squeeze")
+    cmd = ["/usr/bin/python3", BUILDER, "--dim", "2", "--box", *map(str, box), "--dx", str(dx),
+           "--rc", str(4.5 * dx), "--radius", "1", "-o", data]
+    for c in centres:
+        cmd += ["--at", *map(str, c)]
+    subprocess.run(cmd, check=True, capture_output=True)
+    sc = 0.5 * 4.5 * dx
+    run(SCRIPT, wd, dict(data=data, dx=dx, lub="yes", s0=s0, s1=s1, beta_max=1.5, sc=sc), nprocs=nprocs)
+    rows = read_fix_ave_time(os.path.join(wd, "squeeze.dat"))
+    gaps, total = rows[:, 1], rows[:, 3]
+    sph = np.array([t - correction(g, sc) for g, t in zip(gaps, total)])
+    return gaps, sph, total, sc
+
+
+def at_gap(gaps, values, s):
+    return float(np.interp(s, gaps[::-1], values[::-1]))
+
+
+def worst_ratio(gaps, values, lo, hi, points=12):
+    """Largest |value/exact - 1| over log-spaced gaps in [lo, hi], and where."""
+    worst, where = 0.0, lo
+    for s in np.geomspace(lo, hi, points):
+        err = at_gap(gaps, values, s) / stokes2d.squeeze_force(s) - 1.0
+        if abs(err) > abs(worst):
+            worst, where = err, s
+    return worst, where
+
+
+def quick(work, v):
+    """Box 10 x 8, dx = 0.2, from s = 0.6 a to 0.04 a (about 10 s): the corrected
+    force against the exact one over 0.05 <= s <= 0.2, 8 % (a regression check:
+    the full case holds 5 %)."""
+    gaps, sph, total, sc = squeeze_run(work, (10, 8), [(3.7, 4), (6.3, 4)], 0.2, 0.6, 0.04, nprocs=1)
+    err, where = worst_ratio(gaps, total, 0.05, 0.2, points=6)
+    v.check(NAME + "-quick", 1.0 + err, 1.0, 8.0,
+            what=f"SPH + lubricate/split / exact Stokes force, worst over 0.05 <= s/a <= 0.2 (at s = {where:.3g})")
+
+
+def full(work, v):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    out_dir = results_dir(NAME)
+    runs = {dx: squeeze_run(work, (20, 14), [(8, 7), (12, 7)], dx, 2.0, 0.01, nprocs=1) for dx in (0.2, 0.1)}
+    for dx, (gaps, sph, total, sc) in runs.items():
+        err, where = worst_ratio(gaps, total, 0.01, 0.2)
+        v.check(f"{NAME} dx={dx:g}", 1.0 + err, 1.0, 5.0, fmt=".4g",
+                what=f"SPH + lubricate/split (s_c = {sc:g}) / exact, worst over 0.01 <= s/a <= 0.2 (at s = {where:.3g})")
+        lo = 1.0 if dx == 0.2 else 0.6
+        err, where = worst_ratio(gaps, sph, lo, 1.4, points=6)
+        v.check(f"{NAME} dx={dx:g}", 1.0 + err, 1.0, 5.0, fmt=".4g",
+                what=f"SPH alone / exact, worst over {lo:g} <= s/a <= 1.4 (at s = {where:.3g})")
+    table = [1.4, 1.0, 0.7, 0.5, 0.45, 0.3, 0.225, 0.2, 0.1, 0.05, 0.02, 0.01]
+    with open(os.path.join(out_dir, "squeeze2d.dat"), "w") as f:
+        f.write("# gap/a  F/(eta V) per unit length: exact  near-field  SPH alone dx0.2  corrected dx0.2  "
+                "SPH alone dx0.1  corrected dx0.1\n")
+        for s in table:
+            vals = [stokes2d.squeeze_force(s), near_field(s)]
+            for dx in (0.2, 0.1):
+                gaps, sph, total, _ = runs[dx]
+                vals += [at_gap(gaps, sph, s), at_gap(gaps, total, s)]
+            f.write(f"{s:g} " + " ".join(f"{x:.5g}" for x in vals) + "\n")
+            print(f"{NAME} s = {s:g}: exact {vals[0]:.4g}; dx 0.2: SPH alone {vals[2] / vals[0]:.3f}, corrected "
+                  f"{vals[3] / vals[0]:.3f}; dx 0.1: SPH alone {vals[4] / vals[0]:.3f}, corrected "
+                  f"{vals[5] / vals[0]:.3f} (of exact)", flush=True)
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    s = np.geomspace(0.01, 2.0, 60)
+    ax.loglog(s, [stokes2d.squeeze_force(x) for x in s], "k-", lw=2, label="exact (two disks, unbounded)")
+    ax.loglog(s, near_field(s), "k:", label="near field A1 (2a/s)^1.5 + A2 (2a/s)^0.5")
+    for dx, col in ((0.2, "b"), (0.1, "g")):
+        gaps, sph, total, sc = runs[dx]
+        keep = gaps > 0.009
+        ax.loglog(gaps[keep], sph[keep], col + "--", lw=1, label=f"SPH alone, dx = {dx:g}")
+        ax.loglog(gaps[keep], total[keep], col + "-", lw=1, label=f"SPH + lubricate/split, dx = {dx:g}")
+        ax.axvline(sc, color=col, ls=":", lw=0.8)
+    ax.set_xlabel("gap s/a")
+    ax.set_ylabel("F / (eta V) per unit length")
+    ax.legend(fontsize=7)
+    save_png(fig, os.path.join(out_dir, "squeeze2d.png"))
