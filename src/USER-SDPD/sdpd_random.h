@@ -133,7 +133,6 @@ inline void first_bits_loop(uint32_t seed, uint64_t step, Tag ti, const Tag *tj,
   }
 }
 
-
 SDPD_CLONES inline void first_bits_batch(uint32_t seed, uint64_t step, int32_t ti,
                                          const int32_t *tj, int n, uint64_t *bits)
 {

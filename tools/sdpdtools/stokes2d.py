@@ -134,38 +134,30 @@ def squeeze_force(gap, radius=1.0, nterms=None, npoints=None, residual=False):
     d = 2 * radius + gap
     centres = np.array([-d / 2, d / 2], dtype=complex)
     speeds = np.array([1.0, -1.0])
-    theta = 2 * np.pi * (np.arange(npoints) + 0.5) / npoints
     per_disk = 4 * nterms - 2
     nunk = 2 * per_disk + 2 + 2          # multipoles, Re/Im A_1 (A_2 = -A_1), Omega_1, Omega_2
-    rows, rhs = [], []
-    for k in range(2):
+
+    def block(k, theta):
+        """Fluid minus rigid velocity of every unknown at angles theta on disk k."""
         z = centres[k] + radius * np.exp(1j * theta)
-        block = np.zeros((npoints, nunk), dtype=complex)
+        out = np.zeros((len(theta), nunk), dtype=complex)
         for m in range(2):
-            block[:, m * per_disk:(m + 1) * per_disk] = np.array(_columns(z, centres[m], radius, nterms)).T
+            out[:, m * per_disk:(m + 1) * per_disk] = np.array(_columns(z, centres[m], radius, nterms)).T
             sign = 1.0 if m == 0 else -1.0
             for col, values in enumerate(_stokeslet(z, centres[m], radius)):
-                block[:, 2 * per_disk + col] += sign * values
-        block[:, 2 * per_disk + 2 + k] = -1j * (z - centres[k])    # -i Omega_k (z - c_k)
-        rows.append(block)
-        rhs.append(np.full(npoints, speeds[k], dtype=complex))
-    M = np.vstack(rows)
-    b = np.concatenate(rhs)
+                out[:, 2 * per_disk + col] += sign * values
+        out[:, 2 * per_disk + 2 + k] = -1j * (z - centres[k])    # -i Omega_k (z - c_k)
+        return out
+
+    theta = 2 * np.pi * (np.arange(npoints) + 0.5) / npoints
+    M = np.vstack([block(k, theta) for k in range(2)])
+    b = np.concatenate([np.full(npoints, speeds[k], dtype=complex) for k in range(2)])
     sol, *_ = np.linalg.lstsq(np.vstack([M.real, M.imag]), np.concatenate([b.real, b.imag]), rcond=None)
     # disk 1 exerts -8 pi eta A_1 on the fluid, so the fluid pushes it with
     # 8 pi eta A_1: against its motion (+x), hence -8 pi Re A_1 > 0
     force = -8 * np.pi * sol[2 * per_disk]
     if not residual:
         return force
-    worst = 0.0
-    for k in range(2):
-        z = centres[k] + radius * np.exp(2j * np.pi * np.arange(2000) / 2000)
-        u = np.zeros_like(z)
-        for m in range(2):
-            u += np.array(_columns(z, centres[m], radius, nterms)).T @ sol[m * per_disk:(m + 1) * per_disk]
-            sign = 1.0 if m == 0 else -1.0
-            cols = _stokeslet(z, centres[m], radius)
-            u += sign * (cols[0] * sol[2 * per_disk] + cols[1] * sol[2 * per_disk + 1])
-        rigid = speeds[k] + 1j * sol[2 * per_disk + 2 + k] * (z - centres[k])
-        worst = max(worst, float(np.max(abs(u - rigid))))
+    fine = 2 * np.pi * np.arange(2000) / 2000
+    worst = max(float(np.max(abs(block(k, fine) @ sol - speeds[k]))) for k in range(2))
     return force, worst

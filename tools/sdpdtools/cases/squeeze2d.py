@@ -38,6 +38,7 @@ import numpy as np
 from ..lammps import TOP, run, read_fix_ave_time
 from ..report import results_dir, save_png
 from .. import stokes2d
+from .squeeze3d import at_gap
 
 NAME = "squeeze2d"
 SUMMARY = "two disks squeezed together vs the exact 2D Stokes force, with the lubrication correction"
@@ -71,10 +72,6 @@ def squeeze_run(work, box, centres, dx, s0, s1, nprocs=2):
     gaps, total = rows[:, 1], rows[:, 3]
     sph = np.array([t - correction(g, sc) for g, t in zip(gaps, total)])
     return gaps, sph, total, sc
-
-
-def at_gap(gaps, values, s):
-    return float(np.interp(s, gaps[::-1], values[::-1]))
 
 
 def worst_ratio(gaps, values, lo, hi, points=12):
