@@ -159,8 +159,8 @@ def compare(work, out, name, data, strain, prefix, init):
     n, r = smallest_stable(work, data, strain, prefix + "explicit-dt",
                            lambda n: dict(mode="explicit", nsub=1, dtdiv=n, init=init), 512, split)
     if n is None:
-        out(f"RATIO {name} fully explicit (dt/N) unstable up to N = 512: speed-up of splitting > "
-            f"{512 * steps * loop / steps / loop:.0f} (estimated from the step cost)")
+        out(f"RATIO {name} fully explicit (dt/N) unstable up to N = 512: speed-up of splitting > 512 "
+            f"(estimated from the step cost)")
     else:
         out(f"BENCH {name} fully explicit smallest stable N (time step dt/N): {n} count")
         out(f"RATIO {name} speed-up of splitting over fully explicit at dt/{n} (wall time per strain unit): "
