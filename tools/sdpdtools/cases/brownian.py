@@ -32,6 +32,7 @@ import numpy as np
 
 from ..lammps import TOP, data_atoms, run, read_rows
 from ..report import results_dir, save_png
+from ..shear import block_mean
 
 NAME = "brownian"
 SUMMARY = "T1: Brownian disk: Maxwell-Boltzmann with the full mass, D vs the Einstein relation, dx convergence"
@@ -156,21 +157,14 @@ def block_diffusion(t, x, dim, lo, hi):
     return ds.mean(), ds.std(ddof=1) / math.sqrt(BLOCKS), lags, msd(x, maxlag)
 
 
-def block_mean(values):
-    """Mean and standard error over BLOCKS contiguous blocks."""
-    size = len(values) // BLOCKS
-    means = np.array([values[b * size:(b + 1) * size].mean() for b in range(BLOCKS)])
-    return means.mean(), means.std(ddof=1) / math.sqrt(BLOCKS)
-
-
 def analyse(tr):
     tau = L * L / (4 * math.pi ** 2 * NU)
     lo, hi = FIT[0] * tau, FIT[1] * tau
     D, D_se, lags, m = block_diffusion(tr["t"], tr["x"], 2, lo, hi)
     Dr, Dr_se, _, mr = block_diffusion(tr["t"], tr["theta"], 1, lo, hi)
     v = tr["v"]
-    v2, v2_se = block_mean(0.5 * np.sum(v * v, axis=1))
-    w2, w2_se = block_mean(tr["omega"] ** 2)
+    v2, v2_se = block_mean(0.5 * np.sum(v * v, axis=1), BLOCKS)
+    w2, w2_se = block_mean(tr["omega"] ** 2, BLOCKS)
     kurt = np.mean(v ** 4) / np.mean(v ** 2) ** 2
     return dict(D=D, D_se=D_se, Dr=Dr, Dr_se=Dr_se, v2=v2, v2_se=v2_se, w2=w2, w2_se=w2_se, kurt=kurt,
                 lags=lags, msd=m, msd_r=mr, v=v, omega=tr["omega"], total_mass=tr["total_mass"])
