@@ -150,7 +150,7 @@ TEST(Lubrication, ImplicitSqueezeUpdate)
   const double p0[3] = {ma * va[0] + mb * vb[0], ma * va[1] + mb * vb[1], ma * va[2] + mb * vb[2]};
   const double u0 = (va[0] - vb[0]) * e[0] + (va[1] - vb[1]) * e[1];
   const double t0 = (va[0] - vb[0]) * e[1] - (va[1] - vb[1]) * e[0];
-  SDPD::implicit_squeeze(k, e, va, ima, vb, imb);
+  SDPD::implicit_squeeze(k, 0.0, e, va, ima, vb, imb);
   const double mu = ma * mb / (ma + mb);
   EXPECT_NEAR((va[0] - vb[0]) * e[0] + (va[1] - vb[1]) * e[1], u0 / (1.0 + k / mu), 1e-14);
   EXPECT_NEAR((va[0] - vb[0]) * e[1] - (va[1] - vb[1]) * e[0], t0, 1e-14);
@@ -159,7 +159,7 @@ TEST(Lubrication, ImplicitSqueezeUpdate)
   // against a wall (inverse mass 0): the wall keeps its velocity
   double vw[3] = {0.2, 0.0, 0.0};
   const double zero[3] = {0.0, 0.0, 0.0};
-  SDPD::implicit_squeeze(k, e, va, ima, vw, zero);
+  SDPD::implicit_squeeze(k, 0.0, e, va, ima, vw, zero);
   EXPECT_DOUBLE_EQ(vw[0], 0.2);
   EXPECT_DOUBLE_EQ(vw[1], 0.0);
 }
@@ -176,7 +176,7 @@ TEST(Lubrication, SubStepsConvergeToExponentialDecay)
   double last_err = 1e300;
   for (int n : {64, 128, 256, 512}) {
     double va[3] = {1.0, 0, 0}, vb[3] = {0, 0, 0};
-    for (int k = 0; k < n; k++) SDPD::implicit_squeeze(c * dt / n, e, va, im, vb, im);
+    for (int k = 0; k < n; k++) SDPD::implicit_squeeze(c * dt / n, 0.0, e, va, im, vb, im);
     const double err = std::fabs((va[0] - vb[0]) - exact);
     EXPECT_LT(err, last_err * 0.6);
     last_err = err;
@@ -197,4 +197,50 @@ TEST(Lubrication, SubStepsConvergeToExponentialDecay)
   EXPECT_LT(std::fabs(explicit_run(8)), 0.01);   // 1.25: decays
   const double exact10 = std::exp(-10.0);
   EXPECT_NEAR(explicit_run(8192), exact10, 0.01 * exact10);
+}
+
+// Three solids in a row, A - B - C, A and B nearly touching (stiff pair), C
+// approaching B through a soft pair. The coupled implicit sub-step is the
+// linear system (M + K) v = M v0; a single pass taken in the order (AB, BC)
+// leaves the stiff pair closing at a third of C's speed, the repeated passes
+// solve it.
+TEST(Lubrication, CoupledSubStepSolvesTheImplicitSystem)
+{
+  const double k1 = 1e6, k2 = 1.0;
+  const double v0[9] = {0, 0, 0, 0, 0, 0, -1, 0, 0};    // A, B at rest, C at -1 along x
+  const double im[9] = {1, 1, 1, 1, 1, 1, 1, 1, 1};     // unit masses
+  const SDPD::CoupledPair pairs[2] = {{1, 0, {1, 0, 0}, k1, 1e-13}, {2, 1, {1, 0, 0}, k2, 1e-13}};
+
+  // direct solution of (M + K) v = M v0 along x (Cramer's rule)
+  const double m[3][3] = {{1 + k1, -k1, 0}, {-k1, 1 + k1 + k2, -k2}, {0, -k2, 1 + k2}};
+  const double rhs[3] = {v0[0], v0[3], v0[6]};
+  auto det = [](const double a[3][3]) {
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+        a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  };
+  double exact[3];
+  for (int c = 0; c < 3; c++) {
+    double mc[3][3];
+    for (int r = 0; r < 3; r++)
+      for (int q = 0; q < 3; q++) mc[r][q] = (q == c) ? rhs[r] : m[r][q];
+    exact[c] = det(mc) / det(m);
+  }
+
+  double v[9], held[2];
+  std::copy(v0, v0 + 9, v);
+  EXPECT_EQ(SDPD::solve_coupled_substep(pairs, 2, v, im, held, 1), -1);
+  EXPECT_NEAR(v[3] - v[0], -1.0 / 3.0, 1e-5);    // the stiff pair closing after one pass
+
+  std::copy(v0, v0 + 9, v);
+  const int passes = SDPD::solve_coupled_substep(pairs, 2, v, im, held, 1000);
+  EXPECT_GT(passes, 1);
+  EXPECT_LT(passes, 100);
+  for (int c = 0; c < 3; c++) EXPECT_NEAR(v[3 * c], exact[c], 1e-12);
+  EXPECT_NEAR(v[3] - v[0], exact[1] - exact[0], 1e-12);
+  EXPECT_LT(std::fabs(v[3] - v[0]), 1e-6);    // quasi-static: ~ the force over k1
+  EXPECT_NEAR(v[0] + v[3] + v[6], -1.0, 1e-14);    // momentum
+  // each pair's impulse satisfies its own implicit equation J = -k u~, to the
+  // allowance times (1 + k/mu)/(1/mu)
+  EXPECT_NEAR(held[0], -k1 * (v[3] - v[0]), 1e-13 * (1 + 2 * k1) / 2);
+  EXPECT_NEAR(held[1], -k2 * (v[6] - v[3]), 1e-12);
 }

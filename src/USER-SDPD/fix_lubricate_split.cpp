@@ -6,7 +6,10 @@
    (the part SPH resolves), acts between solids and between solids and
    walls. It is integrated implicitly, pair by pair in sequence, over
    2^m sweeps of dt/2^m, m chosen each step by comparing with 2^(m-1)
-   sweeps. A DLVO-type repulsion enters the body forces (velocity Verlet).
+   sweeps; within a sweep (sub-step) the coupled pair equations are solved
+   by repeated passes until every pair's relative velocity is converged on
+   the scale of its gap. A DLVO-type repulsion enters the body forces
+   (velocity Verlet).
 
    fix rigid replicates all body data on every rank, so every rank does the
    same work on the same numbers and holds identical body velocities; no
@@ -46,7 +49,7 @@ const char cite_split[] =
     " particle suspensions},\n"
     " journal = {Comput.\\ Phys.\\ Commun.}, year = 2014, volume = 185, pages = {53--62}\n}\n\n";
 const char *const STYLE = "lubricate/split";
-enum { NVECTOR = 8 };
+enum { NVECTOR = 10 };
 
 int exponent_of(LAMMPS *lmp, const char *word, const char *what)
 {
@@ -66,10 +69,11 @@ int exponent_of(LAMMPS *lmp, const char *word, const char *what)
 FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rigid(nullptr), dim(domain->dimension), sc(-1.0), eta(-1.0), f0(0.0),
     rep_length(-1.0), rep_cut_factor(5.0), tol(1e-3), exp_first(1), exp_max(12),
-    explicit_substeps(0), eta_used(0.0), sc_used(0.0), tau_inv(0.0), rep_cut(0.0),
+    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), eta_used(0.0), sc_used(0.0), tau_inv(0.0), rep_cut(0.0),
     radius_max(0.0), sweep_exp(1), steps(0), sweeps_total(0), steps_at_max(0), last_sweeps(0),
     n_lubricated(0), n_repelling(0), last_residual(0.0),
-    min_gap(0.0), stage_time(0.0), warned_max(false)
+    min_gap(0.0), stage_time(0.0), warned_max(false), substeps_total(0), passes_total(0),
+    substeps_at_pass_max(0), warned_passes(false)
 {
   if (lmp->citeme) lmp->citeme->add(cite_split);
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix lubricate/split", error);
@@ -121,6 +125,16 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix {}: maximum sweep count {} is below the initial one {}", STYLE,
                    arg[iarg + 2], arg[iarg + 1]);
       iarg += 3;
+    } else if (kw == "gap_tol") {
+      need(2, "gap_tol");
+      gap_tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (gap_tol <= 0.0) error->all(FLERR, "Fix {}: gap_tol must be > 0, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "passes") {
+      need(2, "passes");
+      pass_max = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (pass_max < 1) error->all(FLERR, "Fix {}: passes must be >= 1, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
     } else if (kw == "explicit") {
       need(2, "explicit");
       explicit_substeps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -232,8 +246,9 @@ void FixLubricateSplit::init()
   j_fine = j_coarse = j_trial = v_start;
   prescribed_force.assign(3 * nbody, 0.0);
   steps = sweeps_total = steps_at_max = 0;
+  substeps_total = passes_total = substeps_at_pass_max = 0;
   stage_time = 0.0;
-  warned_max = false;
+  warned_max = warned_passes = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -383,19 +398,41 @@ void FixLubricateSplit::accumulate_prescribed(const NearPair &p, double impulse,
   }
 }
 
-// nsweep sweeps of dt/nsweep over the pairs in sequence, each pair updated
-// implicitly with the latest velocities (Gauss-Seidel)
+// nsweep sweeps (sub-steps) of dt/nsweep. In each, the pairs' implicit
+// equations are coupled through shared solids and are solved by repeated
+// Gauss-Seidel passes (SDPD::solve_coupled_substep) until no pair would move by
+// more than gap_tol of its gap over the step. One pass is the published scheme,
+// but what it leaves of a pair's equation is of the order of the momentum the
+// later pairs move, which for a pair near contact is far more than its gap
+// allows: in dense clusters such pairs closed at ~1e-3 of their gap per step,
+// whatever the repulsion, until two solids touched.
 void FixLubricateSplit::solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j)
 {
   v = v_start;
   std::fill(j.begin(), j.end(), 0.0);
-  const double dts = update->dt / nsweep;
-  for (int s = 0; s < nsweep; s++)
-    for (const auto &p : lubricated) {
-      const double impulse = SDPD::implicit_squeeze(p.c * dts, p.e, &v[3 * p.a], &inv_mass[3 * p.a],
-                                                    &v[3 * p.b], &inv_mass[3 * p.b]);
-      accumulate_prescribed(p, impulse, j);
+  const int n = (int) lubricated.size();
+  const double dt = update->dt, dts = dt / nsweep;
+  coupled.resize(n);
+  held.resize(n);
+  for (int k = 0; k < n; k++) {
+    const auto &p = lubricated[k];
+    coupled[k] = SDPD::CoupledPair{p.a, p.b, {p.e[0], p.e[1], p.e[2]}, p.c * dts, gap_tol * p.gap / dt};
+  }
+  for (int s = 0; s < nsweep; s++) {
+    const int passes = SDPD::solve_coupled_substep(coupled.data(), n, v.data(), inv_mass.data(),
+                                                   held.data(), pass_max);
+    for (int k = 0; k < n; k++) accumulate_prescribed(lubricated[k], held[k], j);
+    substeps_total++;
+    passes_total += std::abs(passes);
+    if (passes < 0 && pass_max > 1) {
+      substeps_at_pass_max++;
+      if (!warned_passes && comm->me == 0)
+        error->warning(FLERR, "Fix {}: {} passes did not reach gap_tol {} at step {}; further such "
+                       "sub-steps are counted in the fix output", STYLE, pass_max, gap_tol,
+                       update->ntimestep);
+      warned_passes = true;
     }
+  }
 }
 
 // forward Euler sub-steps: all pair impulses from the same velocities
@@ -482,8 +519,12 @@ double FixLubricateSplit::compute_vector(int i)
       return min_gap;
     case 6:
       return (double) steps_at_max;
-    default:
+    case 7:
       return stage_time;
+    case 8:
+      return substeps_total ? (double) passes_total / substeps_total : 0.0;
+    default:
+      return (double) substeps_at_pass_max;
   }
 }
 
@@ -506,5 +547,5 @@ void FixLubricateSplit::restart(char *buf)
 double FixLubricateSplit::memory_usage()
 {
   return (double) ((pairs.capacity() + lubricated.capacity()) * sizeof(NearPair)) +
-      (double) (10 * v_start.size() + explicit_impulse.capacity()) * sizeof(double);
+      (double) (10 * v_start.size() + explicit_impulse.capacity() + held.capacity()) * sizeof(double);
 }

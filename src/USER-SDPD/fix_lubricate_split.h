@@ -16,6 +16,7 @@ FixStyle(lubricate/split,FixLubricateSplit);
 #define LMP_FIX_LUBRICATE_SPLIT_H
 
 #include "fix_rigid_noslip_boundary.h"
+#include "sdpd_lubrication.h"
 
 #include <string>
 #include <vector>
@@ -57,6 +58,8 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   double tol;                // eps of the adaptive sweep count (0: fixed count)
   int exp_first, exp_max;    // initial and maximum sweep counts as powers of 2
   int explicit_substeps;     // > 0: explicit sub-stepping instead of sweeps
+  double gap_tol;            // passes of a sweep converge to this fraction of each gap per step
+  int pass_max;              // at most this many passes per sweep
 
   // values in use, from the settings or the pair style (init())
   double eta_used, sc_used, tau_inv;
@@ -75,6 +78,8 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   std::vector<double> j_fine, j_coarse, j_trial;              // impulses on prescribed bodies
   std::vector<double> prescribed_force;                       // lubrication on prescribed bodies
   std::vector<double> explicit_impulse;
+  std::vector<SDPD::CoupledPair> coupled;    // the lubricated pairs as the sub-step solver takes them
+  std::vector<double> held;                  // per lubricated pair: its impulse in the sub-step
 
   // output
   bigint steps, sweeps_total, steps_at_max;
@@ -82,6 +87,8 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   double last_residual, min_gap;
   double stage_time;    // wall time in this fix during the run
   bool warned_max;
+  bigint substeps_total, passes_total, substeps_at_pass_max;
+  bool warned_passes;
 
   void find_pairs();
   void solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j);

@@ -68,24 +68,77 @@ inline double repulsion(double f0, double tau, double s)
 }
 
 // Implicit squeeze update of one pair over a sub-step: k = c dt_s, e unit
-// vector from b to a, inverse masses per component (0 for prescribed motion).
-// The new normal relative velocity is u/(1 + k/mu) with
-// 1/mu = sum_d e_d^2 (ima_d + imb_d); the impulses are equal and opposite.
-// Returns the impulse on a along e (-k times the new relative velocity).
-inline double implicit_squeeze(double k, const double e[3], double va[3], const double ima[3],
-                               double vb[3], const double imb[3])
+// vector from b to a, inverse masses per component (0 for prescribed motion),
+// held the impulse on a this pair has already given in the sub-step (0 on the
+// first pass). Solves the pair's implicit equation J = -k u~ for its total
+// impulse J with the other pairs' impulses fixed: with 1/mu = sum_d e_d^2 (ima_d
+// + imb_d) the correction is -(held + k u)/(1 + k/mu), equal and opposite on the
+// two solids; on the first pass u~ = u/(1 + k/mu). Returns the correction.
+inline double implicit_squeeze(double k, double held, const double e[3], double va[3],
+                               const double ima[3], double vb[3], const double imb[3])
 {
   double u = 0.0, inv_mu = 0.0;
   for (int d = 0; d < 3; d++) {
     u += (va[d] - vb[d]) * e[d];
     inv_mu += e[d] * e[d] * (ima[d] + imb[d]);
   }
-  const double impulse = -k * u / (1.0 + k * inv_mu);
+  const double impulse = -(held + k * u) / (1.0 + k * inv_mu);
   for (int d = 0; d < 3; d++) {
     va[d] += impulse * ima[d] * e[d];
     vb[d] -= impulse * imb[d] * e[d];
   }
   return impulse;
+}
+
+// The change of the normal relative velocity the next implicit_squeeze of the
+// pair would make (its residual in velocity units), without applying it
+inline double squeeze_residual(double k, double held, const double e[3], const double va[3],
+                               const double ima[3], const double vb[3], const double imb[3])
+{
+  double u = 0.0, inv_mu = 0.0;
+  for (int d = 0; d < 3; d++) {
+    u += (va[d] - vb[d]) * e[d];
+    inv_mu += e[d] * e[d] * (ima[d] + imb[d]);
+  }
+  return (held + k * u) * inv_mu / (1.0 + k * inv_mu);
+}
+
+// One pair of the coupled sub-step problem below: solids a and b (indices of
+// 3-vectors), e the unit vector from b to a, k = c dt_s, and the largest change
+// of its normal relative velocity still taken as converged
+struct CoupledPair {
+  int a, b;
+  double e[3];
+  double k;
+  double allowed;
+};
+
+// The implicit sub-step of pairs coupled through shared solids, J_p = -k_p u~_p
+// for every pair, by passes over the pairs in sequence with the latest
+// velocities (Gauss-Seidel; the system is symmetric positive definite, so the
+// passes converge). held[p] (n values) returns each pair's impulse on a. Stops
+// when no pair's next correction exceeds its allowance, or after max_passes
+// passes; returns the passes made, negated if not converged.
+inline int solve_coupled_substep(const CoupledPair *pairs, int n, double *v, const double *inv_mass,
+                                 double *held, int max_passes)
+{
+  for (int p = 0; p < n; p++) held[p] = 0.0;
+  for (int pass = 1;; pass++) {
+    for (int p = 0; p < n; p++) {
+      const CoupledPair &q = pairs[p];
+      held[p] += implicit_squeeze(q.k, held[p], q.e, &v[3 * q.a], &inv_mass[3 * q.a], &v[3 * q.b],
+                                  &inv_mass[3 * q.b]);
+    }
+    bool converged = true;
+    for (int p = 0; p < n && converged; p++) {
+      const CoupledPair &q = pairs[p];
+      const double du = squeeze_residual(q.k, held[p], q.e, &v[3 * q.a], &inv_mass[3 * q.a],
+                                         &v[3 * q.b], &inv_mass[3 * q.b]);
+      converged = std::fabs(du) <= q.allowed;
+    }
+    if (converged) return pass;
+    if (pass >= max_passes) return -pass;
+  }
 }
 
 // Explicit (forward Euler) squeeze impulse of one pair from the current
