@@ -228,11 +228,11 @@ TEST(Lubrication, CoupledSubStepSolvesTheImplicitSystem)
 
   double v[9], held[2];
   std::copy(v0, v0 + 9, v);
-  EXPECT_EQ(SDPD::solve_coupled_substep(pairs, 2, v, im, held, 1), -1);
+  EXPECT_EQ(SDPD::solve_coupled_substep(pairs, 2, v, im, nullptr, 3, held, 1), -1);
   EXPECT_NEAR(v[3] - v[0], -1.0 / 3.0, 1e-5);    // the stiff pair closing after one pass
 
   std::copy(v0, v0 + 9, v);
-  const int passes = SDPD::solve_coupled_substep(pairs, 2, v, im, held, 1000);
+  const int passes = SDPD::solve_coupled_substep(pairs, 2, v, im, nullptr, 3, held, 1000);
   EXPECT_GT(passes, 1);
   EXPECT_LT(passes, 100);
   for (int c = 0; c < 3; c++) EXPECT_NEAR(v[3 * c], exact[c], 1e-12);
@@ -243,4 +243,31 @@ TEST(Lubrication, CoupledSubStepSolvesTheImplicitSystem)
   // allowance times (1 + k/mu)/(1/mu)
   EXPECT_NEAR(held[0], -k1 * (v[3] - v[0]), 1e-13 * (1 + 2 * k1) / 2);
   EXPECT_NEAR(held[1], -k2 * (v[6] - v[3]), 1e-12);
+}
+
+// A disk pressed against a wall by a constant force F, the force given as one
+// kick per step (as fix rigid does) either spread over the N sub-steps or all
+// before them. Spread, the disk settles at the quasi-static velocity F/C for
+// any N (the lubrication balancing the force); kick first, it settles at
+// F dt/M / ((1 + C dt/(N M))^N - 1), which for N >= 2 is far below F/C.
+TEST(Lubrication, SpreadKickGivesQuasiStaticApproach)
+{
+  const double mass = 2.0, c = 1e4, dt = 0.01, force = -3.0;
+  const double im[6] = {1 / mass, 1 / mass, 1 / mass, 0, 0, 0};    // disk, wall (prescribed)
+  const double x = c * dt / mass;                                    // 50: a stiff pair
+  for (int n : {1, 2, 4, 8}) {
+    const SDPD::CoupledPair pair = {0, 1, {1, 0, 0}, c * dt / n, 0.0};
+    const double kick[6] = {force * dt / (n * mass), 0, 0, 0, 0, 0};
+    double spread[6] = {0, 0, 0, 0, 0, 0}, first[6] = {0, 0, 0, 0, 0, 0}, held;
+    for (int step = 0; step < 200; step++) {
+      for (int s = 0; s < n; s++) SDPD::solve_coupled_substep(&pair, 1, spread, im, kick, 2, &held, 1);
+      first[0] += force * dt / mass;
+      for (int s = 0; s < n; s++) SDPD::solve_coupled_substep(&pair, 1, first, im, nullptr, 2, &held, 1);
+    }
+    EXPECT_NEAR(spread[0], force / c, 1e-12 * std::fabs(force / c)) << n << " sub-steps";
+    const double muted = force * dt / mass / (std::pow(1.0 + x / n, n) - 1.0);
+    EXPECT_NEAR(first[0], muted, 1e-12 * std::fabs(muted)) << n << " sub-steps";
+    if (n >= 2) EXPECT_LT(std::fabs(first[0]), 0.1 * std::fabs(force / c));
+    EXPECT_EQ(spread[3], 0.0);    // the wall keeps its velocity
+  }
 }

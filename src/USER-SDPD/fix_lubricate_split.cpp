@@ -69,7 +69,7 @@ int exponent_of(LAMMPS *lmp, const char *word, const char *what)
 FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rigid(nullptr), dim(domain->dimension), sc(-1.0), eta(-1.0), f0(0.0),
     rep_length(-1.0), rep_cut_factor(5.0), tol(1e-3), exp_first(1), exp_max(12),
-    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), eta_used(0.0), sc_used(0.0), tau_inv(0.0), rep_cut(0.0),
+    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), kick_first(false), eta_used(0.0), sc_used(0.0), tau_inv(0.0), rep_cut(0.0),
     radius_max(0.0), sweep_exp(1), steps(0), sweeps_total(0), steps_at_max(0), last_sweeps(0),
     n_lubricated(0), n_repelling(0), last_residual(0.0),
     min_gap(0.0), stage_time(0.0), warned_max(false), substeps_total(0), passes_total(0),
@@ -134,6 +134,15 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
       need(2, "passes");
       pass_max = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (pass_max < 1) error->all(FLERR, "Fix {}: passes must be >= 1, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "kick") {
+      need(2, "kick");
+      if (strcmp(arg[iarg + 1], "spread") == 0)
+        kick_first = false;
+      else if (strcmp(arg[iarg + 1], "first") == 0)
+        kick_first = true;
+      else
+        error->all(FLERR, "Fix {}: kick must be spread or first, got {}", STYLE, arg[iarg + 1]);
       iarg += 2;
     } else if (kw == "explicit") {
       need(2, "explicit");
@@ -242,7 +251,7 @@ void FixLubricateSplit::init()
                  "box length {} in dimension {}", STYLE, reach, domain->prd[d], d + 1);
 
   v_start.assign(3 * nbody, 0.0);
-  v_fine = v_coarse = v_trial = v_start;
+  v_fine = v_coarse = v_trial = step_kick = v_start;
   j_fine = j_coarse = j_trial = v_start;
   prescribed_force.assign(3 * nbody, 0.0);
   steps = sweeps_total = steps_at_max = 0;
@@ -329,6 +338,7 @@ void FixLubricateSplit::velocity_stage()
   double **v = rigid->body_velocity();
   for (int ib = 0; ib < nbody; ib++)
     for (int d = 0; d < 3; d++) v_start[3 * ib + d] = v[ib][d];
+  spread_kick();
 
   if (explicit_substeps > 0) {
     solve_explicit(explicit_substeps, v_fine, j_fine);
@@ -398,6 +408,36 @@ void FixLubricateSplit::accumulate_prescribed(const NearPair &p, double impulse,
   }
 }
 
+// The velocities reach the stage with the kick dt F/M of this step's body
+// forces (F^SPH, repulsion) already in (fix rigid's half kicks). With kick
+// spread it is taken out again and given back in equal parts, one per
+// sub-step, so N sub-steps integrate M dV/dt = F - C V and a pair near contact
+// approaches at the quasi-static F/C(s) for any N. Given all before the sweeps
+// (the published order, kick first), N sub-steps damp it N times, and such a
+// pair approaches at only F/C times C dt/mu/((1 + C dt/(N mu))^N - 1): muted by
+// orders of magnitude for N >= 2, so the repulsion could not move it either.
+void FixLubricateSplit::spread_kick()
+{
+  if (kick_first) return;
+  double **fcm = rigid->body_force();
+  const double dt = update->dt;
+  for (int ib = 0; ib < rigid->body_count(); ib++)
+    for (int d = 0; d < 3; d++) {
+      const int k = 3 * ib + d;
+      step_kick[k] = dt * fcm[ib][d] * inv_mass[k];
+      v_start[k] -= step_kick[k];
+    }
+}
+
+// the kick of one of nsub sub-steps (null with kick first)
+const double *FixLubricateSplit::kick_of(int nsub)
+{
+  if (kick_first) return nullptr;
+  kick_part.resize(step_kick.size());
+  for (size_t k = 0; k < step_kick.size(); k++) kick_part[k] = step_kick[k] / nsub;
+  return kick_part.data();
+}
+
 // nsweep sweeps (sub-steps) of dt/nsweep. In each, the pairs' implicit
 // equations are coupled through shared solids and are solved by repeated
 // Gauss-Seidel passes (SDPD::solve_coupled_substep) until no pair would move by
@@ -419,8 +459,9 @@ void FixLubricateSplit::solve_implicit(int nsweep, std::vector<double> &v, std::
     coupled[k] = SDPD::CoupledPair{p.a, p.b, {p.e[0], p.e[1], p.e[2]}, p.c * dts, gap_tol * p.gap / dt};
   }
   for (int s = 0; s < nsweep; s++) {
-    const int passes = SDPD::solve_coupled_substep(coupled.data(), n, v.data(), inv_mass.data(),
-                                                   held.data(), pass_max);
+    const int passes =
+        SDPD::solve_coupled_substep(coupled.data(), n, v.data(), inv_mass.data(), kick_of(nsweep),
+                                    rigid->body_count(), held.data(), pass_max);
     for (int k = 0; k < n; k++) accumulate_prescribed(lubricated[k], held[k], j);
     substeps_total++;
     passes_total += std::abs(passes);
@@ -442,7 +483,10 @@ void FixLubricateSplit::solve_explicit(int nsub, std::vector<double> &v, std::ve
   std::fill(j.begin(), j.end(), 0.0);
   explicit_impulse.resize(lubricated.size());
   const double dts = update->dt / nsub;
+  const double *kick = kick_of(nsub);
   for (int s = 0; s < nsub; s++) {
+    if (kick)
+      for (size_t k = 0; k < v.size(); k++) v[k] += kick[k];
     for (size_t k = 0; k < lubricated.size(); k++) {
       const auto &p = lubricated[k];
       explicit_impulse[k] = SDPD::explicit_squeeze(p.c * dts, p.e, &v[3 * p.a], &v[3 * p.b]);

@@ -60,6 +60,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   int explicit_substeps;     // > 0: explicit sub-stepping instead of sweeps
   double gap_tol;            // passes of a sweep converge to this fraction of each gap per step
   int pass_max;              // at most this many passes per sweep
+  bool kick_first;           // the step's body-force kick before the sweeps (else one part per sweep)
 
   // values in use, from the settings or the pair style (init())
   double eta_used, sc_used, tau_inv;
@@ -78,6 +79,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   std::vector<double> j_fine, j_coarse, j_trial;              // impulses on prescribed bodies
   std::vector<double> prescribed_force;                       // lubrication on prescribed bodies
   std::vector<double> explicit_impulse;
+  std::vector<double> step_kick, kick_part;    // 3 per body: dt F/M of the step, and a sweep's part
   std::vector<SDPD::CoupledPair> coupled;    // the lubricated pairs as the sub-step solver takes them
   std::vector<double> held;                  // per lubricated pair: its impulse in the sub-step
 
@@ -92,6 +94,8 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
 
   void find_pairs();
   void solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j);
+  void spread_kick();
+  const double *kick_of(int nsub);
   void solve_explicit(int nsub, std::vector<double> &v, std::vector<double> &j);
   void accumulate_prescribed(const NearPair &p, double impulse, std::vector<double> &j) const;
   double relative_change(const std::vector<double> &fine, const std::vector<double> &coarse) const;

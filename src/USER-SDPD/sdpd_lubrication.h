@@ -116,12 +116,15 @@ struct CoupledPair {
 // The implicit sub-step of pairs coupled through shared solids, J_p = -k_p u~_p
 // for every pair, by passes over the pairs in sequence with the latest
 // velocities (Gauss-Seidel; the system is symmetric positive definite, so the
-// passes converge). held[p] (n values) returns each pair's impulse on a. Stops
-// when no pair's next correction exceeds its allowance, or after max_passes
-// passes; returns the passes made, negated if not converged.
+// passes converge). kick (3 per solid, or null), the sub-step's share of the
+// other forces, is added to v first. held[p] (n values) returns each pair's
+// impulse on a. Stops when no pair's next correction exceeds its allowance, or
+// after max_passes passes; returns the passes made, negated if not converged.
 inline int solve_coupled_substep(const CoupledPair *pairs, int n, double *v, const double *inv_mass,
-                                 double *held, int max_passes)
+                                 const double *kick, int nsolid, double *held, int max_passes)
 {
+  if (kick)
+    for (int k = 0; k < 3 * nsolid; k++) v[k] += kick[k];
   for (int p = 0; p < n; p++) held[p] = 0.0;
   for (int pass = 1;; pass++) {
     for (int p = 0; p < n; p++) {

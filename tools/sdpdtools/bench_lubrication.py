@@ -39,7 +39,7 @@ fix solids boundary rigid/noslip-boundary molecule shape disk radius 1.0
 fix lub boundary lubricate/split solids repulsion 0.01 auto
 fix 2d all enforce2d
 timestep 0.001
-thermo_style custom step f_lub[1] f_lub[4] f_lub[8]
+thermo_style custom step f_lub[1] f_lub[4] f_lub[8] f_lub[9]
 thermo 0
 run 10
 run {steps}
@@ -75,7 +75,7 @@ def scaling(work, count, steps=50):
     log = run(script, wd)
     stage = last_thermo(log, "f_lub[8]")
     return dict(count=count, steps=steps, stage=stage, pairs=last_thermo(log, "f_lub[4]"),
-                sweeps=last_thermo(log, "f_lub[1]"), us_body_step=stage / (steps * count) * 1e6)
+                sweeps=last_thermo(log, "f_lub[1]"), passes=last_thermo(log, "f_lub[9]"), us_body_step=stage / (steps * count) * 1e6)
 
 
 def dense_data(work):
@@ -153,6 +153,7 @@ def compare(work, out, name, data, strain, prefix, init):
     steps = int(re.findall(r"for (\d+) steps", log)[-1])
     out(f"BENCH {name} splitting np1 wall time for {strain} strain: {loop:.2f} s ({steps} steps)")
     out(f"BENCH {name} splitting mean sweeps per step: {last_thermo(log, 'f_lub[1]'):.3g} count")
+    out(f"BENCH {name} splitting mean Gauss-Seidel passes per sweep: {last_thermo(log, 'f_lub[9]'):.3g} count")
     out(f"BENCH {name} splitting mean wall stress {sigma:.4g}, minimum gap at the end {gap:.3g} a "
         f"(explicit runs count as stable when they agree: stress 5 %, gap 20 %)")
     out(f"RATIO {name} lubrication stage share of the step: {100 * stage / loop:.1f} %")
@@ -189,7 +190,7 @@ def sweep_run(work, count, box, tol, strain=1.0, skip=0.5):
     keep = rows[:, 1] >= skip
     return dict(phi=count * math.pi / box ** 2, count=count, box=box, tol=tol,
                 sweeps=float(rows[keep, 3].mean()), loop=loop_seconds(log),
-                stage=last_thermo(log, "f_lub[8]"))
+                stage=last_thermo(log, "f_lub[8]"), passes=last_thermo(log, "f_lub[9]"))
 
 
 def sweeps(work, out, name, counts=(24, 40, 48, 56), tols=(1e-3, 1e-2)):
@@ -200,6 +201,8 @@ def sweeps(work, out, name, counts=(24, 40, 48, 56), tols=(1e-3, 1e-2)):
             r = sweep_run(work, count, 16.0, tol)
             out(f"BENCH {name} phi {r['phi']:.3f} eps {tol:g} (16x16) mean sweeps per step: "
                 f"{r['sweeps']:.3g} count")
+            out(f"BENCH {name} phi {r['phi']:.3f} eps {tol:g} (16x16) mean passes per sweep: "
+                f"{r['passes']:.3g} count")
             out(f"RATIO {name} phi {r['phi']:.3f} eps {tol:g} (16x16) lubrication stage share: "
                 f"{100 * r['stage'] / r['loop']:.2f} %")
     r = sweep_run(work, 192, 32.0, 1e-3)
