@@ -167,6 +167,9 @@ sdpd_lub_test(sweeps-order "solids sweeps 8 4"
 sdpd_lub_test(keyword "solids foo 1" "ERROR: Fix lubricate/split: unknown keyword foo")
 sdpd_lub_test(repulsion "solids repulsion -1 auto"
   "ERROR: Fix lubricate/split: repulsion F0 must be >= 0, got -1")
+sdpd_lub_test(gap_tol "solids gap_tol 0" "ERROR: Fix lubricate/split: gap_tol must be > 0, got 0")
+sdpd_lub_test(passes "solids passes 0" "ERROR: Fix lubricate/split: passes must be >= 1, got 0")
+sdpd_lub_test(kick "solids kick late" "ERROR: Fix lubricate/split: kick must be spread or first, got late")
 sdpd_lub_test(overlap "solids" "ERROR: Fix lubricate/split: solids 1 and 2 overlap \\(gap -0.09[0-9]*\\) at step 2"
   -var overlap yes)
 sdpd_lub_test(max-sweeps "solids sweeps 2 2 tol 1e-9"

@@ -69,7 +69,8 @@ int exponent_of(LAMMPS *lmp, const char *word, const char *what)
 FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rigid(nullptr), dim(domain->dimension), sc(-1.0), eta(-1.0), f0(0.0),
     rep_length(-1.0), rep_cut_factor(5.0), tol(1e-3), exp_first(1), exp_max(12),
-    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), kick_first(false), eta_used(0.0), sc_used(0.0), tau_inv(0.0), rep_cut(0.0),
+    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), kick_first(false), eta_used(0.0),
+    sc_used(0.0), tau_inv(0.0), rep_cut(0.0),
     radius_max(0.0), sweep_exp(1), steps(0), sweeps_total(0), steps_at_max(0), last_sweeps(0),
     n_lubricated(0), n_repelling(0), last_residual(0.0),
     min_gap(0.0), stage_time(0.0), warned_max(false), substeps_total(0), passes_total(0),
