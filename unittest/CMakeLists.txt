@@ -170,6 +170,12 @@ sdpd_lub_test(repulsion "solids repulsion -1 auto"
 sdpd_lub_test(gap_tol "solids gap_tol 0" "ERROR: Fix lubricate/split: gap_tol must be > 0, got 0")
 sdpd_lub_test(passes "solids passes 0" "ERROR: Fix lubricate/split: passes must be >= 1, got 0")
 sdpd_lub_test(kick "solids kick late" "ERROR: Fix lubricate/split: kick must be spread or first, got late")
+# the rigid fix's own setup checks on disks (cell list of the centres)
+sdpd_lub_test(rigid-overlap "solids"
+  "ERROR: Fix rigid/noslip-boundary: solids 1 and 2 overlap \\(gap -0.1\\)"
+  -var shiftx -0.2)
+sdpd_lub_test(rigid-inside "solids"
+  "ERROR: Fix rigid/noslip-boundary: fluid atom [0-9]+ lies inside a solid by more than r_c/3" -var shifty 0.6)
 sdpd_lub_test(overlap "solids" "ERROR: Fix lubricate/split: solids 1 and 2 overlap \\(gap -0.09[0-9]*\\) at step 2"
   -var overlap yes)
 sdpd_lub_test(max-sweeps "solids sweeps 2 2 tol 1e-9"

@@ -64,6 +64,51 @@ TEST(BodyPairs, CellListMatchesBruteForce)
       }
 }
 
+// points against the same kind of solids: the grid query finds exactly the
+// solids whose surface is nearer than the range (inside: negative distance)
+TEST(BodyPairs, PointQueryMatchesBruteForce)
+{
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int dim : {2, 3})
+    for (double side : {4.0, 11.0, 30.0})
+      for (bool periodic : {true, false}) {
+        SDPD::PeriodicBox box{{0.5, -3.0, 1.0}, {side * 1.2, side, dim == 3 ? side : 1.0},
+                              {periodic, !periodic, true}, dim};
+        const int n = dim == 2 ? (int) (0.2 * side * side) : (int) (0.05 * side * side * side) + 1;
+        std::vector<double> storage(3 * n), r(n);
+        std::vector<double *> x(n);
+        std::vector<int> solids;
+        double rmax = 0.0;
+        for (int i = 0; i < n; i++) {
+          x[i] = &storage[3 * i];
+          for (int d = 0; d < 3; d++) x[i][d] = box.lo[d] + (d < dim ? u(rng) * box.len[d] : 0.0);
+          r[i] = 0.4 + 0.6 * u(rng);
+          rmax = std::max(rmax, r[i]);
+          if (i % 5 != 1) solids.push_back(i);
+        }
+        for (double range : {0.0, 0.3}) {
+          const SDPD::CentreGrid grid(box, solids, x.data(), rmax + range);
+          for (int t = 0; t < 200; t++) {
+            double p[3];
+            for (int d = 0; d < 3; d++) p[d] = box.lo[d] + (d < dim ? u(rng) * box.len[d] : 0.0);
+            std::set<int> found, expect;
+            SDPD::for_each_solid_near_point(grid, box, solids, x.data(), r.data(), p, range,
+                                            [&](int ib, double dist) {
+                                              EXPECT_TRUE(found.insert(ib).second);    // once each
+                                              EXPECT_LT(dist, range);
+                                            });
+            for (int ib : solids) {
+              double d[3] = {p[0] - x[ib][0], p[1] - x[ib][1], p[2] - x[ib][2]};
+              box.minimum_image(d);
+              if (std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - r[ib] < range) expect.insert(ib);
+            }
+            EXPECT_EQ(found, expect) << dim << "D side " << side << " range " << range;
+          }
+        }
+      }
+}
+
 TEST(BodyPairs, DisjointSets)
 {
   SDPD::DisjointSets s(7);

@@ -10,6 +10,7 @@
 
 #include "fix_rigid_noslip_boundary.h"
 
+#include "sdpd_body_pairs.h"
 #include "sdpd_boundary.h"
 
 #include "atom.h"
@@ -510,17 +511,31 @@ void FixRigidNoslipBoundary::check_setup()
     return std::sqrt(MathExtra::lensq3(d)) - body_radius[ib];
   };
 
-  // overlapping solids (disks and spheres: general shapes are not checked)
-  for (int a = 0; a < nbody; a++) {
-    if (is_wall[a] || shape == SHAPE_GENERAL) continue;
-    for (int b = 0; b < nbody; b++) {
-      if (b == a || (!is_wall[b] && b < a)) continue;
-      const double gap = surface_distance(b, xcm[a]) - body_radius[a];
-      if (gap < 0.0)
-        error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g})", STYLE,
-                   body2mol ? body2mol[a] : a + 1, body2mol ? body2mol[b] : b + 1, gap);
+  // disks and spheres (general shapes are not checked), on a cell list of
+  // their centres, and the walls
+  std::vector<int> spheres, walls;
+  for (int ib = 0; ib < nbody; ib++)
+    if (is_wall[ib])
+      walls.push_back(ib);
+    else if (shape != SHAPE_GENERAL)
+      spheres.push_back(ib);
+  const SDPD::PeriodicBox box = periodic_box();
+  double radius_max = 0.0;
+  for (int ib : spheres) radius_max = MAX(radius_max, body_radius[ib]);
+  const SDPD::CentreGrid grid(box, spheres, xcm, MAX(radius_max, 1e-300));
+
+  // overlapping solids
+  auto overlap = [&](int a, int b, double gap) {
+    error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g})", STYLE,
+               body2mol ? body2mol[a] : a + 1, body2mol ? body2mol[b] : b + 1, gap);
+  };
+  SDPD::for_each_near_pair(box, spheres, xcm, body_radius.data(), 0.0,
+                           [&](int a, int b, const double *, double gap) { overlap(a, b, gap); });
+  for (int a : spheres)
+    for (int w : walls) {
+      const double gap = surface_distance(w, xcm[a]) - body_radius[a];
+      if (gap < 0.0) overlap(a, w, gap);
     }
-  }
 
   // boundary layer thickness and fluid particles inside solids
   std::vector<double> depth_max(nbody, 0.0), depth_min(nbody, 1e300), all_max(nbody), all_min(nbody);
@@ -543,17 +558,20 @@ void FixRigidNoslipBoundary::check_setup()
       depth_max[body[i]] = MAX(depth_max[body[i]], depth);
       depth_min[body[i]] = MIN(depth_min[body[i]], depth);
     } else {
-      for (int ib = 0; ib < nbody; ib++) {
-        if (!is_wall[ib] && shape == SHAPE_GENERAL) continue;
-        const double dist = surface_distance(ib, x[i]);
-        if (dist >= 0.0) continue;
+      auto inside_by = [&](double dist) {
         if (-dist > deep) {
           inside_local = MAX(inside_local, atom->tag[i]);
         } else {
           shallow_local++;
           shallow_depth_local = MAX(shallow_depth_local, -dist);
         }
+      };
+      for (int w : walls) {
+        const double dist = surface_distance(w, x[i]);
+        if (dist < 0.0) inside_by(dist);
       }
+      SDPD::for_each_solid_near_point(grid, box, spheres, xcm, body_radius.data(), x[i], 0.0,
+                                      [&](int, double dist) { inside_by(dist); });
     }
   }
   tagint inside = 0;

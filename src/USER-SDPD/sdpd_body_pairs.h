@@ -26,6 +26,81 @@ struct PeriodicBox {
   }
 };
 
+// A cell list of the centres of the listed solids, cells at least reach wide
+// (one cell along a dimension shorter than three reaches)
+class CentreGrid {
+ public:
+  CentreGrid(const PeriodicBox &box, const std::vector<int> &solids, const double *const *x, double reach) :
+      head_(), next_(solids.size(), -1), coords_(3 * solids.size(), 0)
+  {
+    for (int d = 0; d < 3; d++) {
+      ncell_[d] = 1;
+      cell_len_[d] = 1.0;
+      lo_[d] = box.lo[d];
+      periodic_[d] = box.periodic[d];
+    }
+    for (int d = 0; d < box.dim; d++) {
+      int n = (int) (box.len[d] / reach);
+      if (n < 3) n = 1;    // fewer than 3 cells would visit a neighbour cell twice
+      ncell_[d] = n;
+      cell_len_[d] = box.len[d] / n;
+    }
+    head_.assign(ncell_[0] * ncell_[1] * ncell_[2], -1);
+    // insert in reverse so every cell lists its solids in input order
+    for (int k = (int) solids.size() - 1; k >= 0; k--) {
+      int *c = &coords_[3 * k];
+      cell_of(x[solids[k]], c);
+      const int cell = index(c);
+      next_[k] = head_[cell];
+      head_[cell] = k;
+    }
+  }
+
+  // the cell of a point (periodic dimensions wrapped, others clamped)
+  void cell_of(const double *p, int c[3]) const
+  {
+    for (int d = 0; d < 3; d++) {
+      int ic = (int) std::floor((p[d] - lo_[d]) / cell_len_[d]);
+      if (periodic_[d]) ic = ((ic % ncell_[d]) + ncell_[d]) % ncell_[d];
+      c[d] = ic < 0 ? 0 : (ic >= ncell_[d] ? ncell_[d] - 1 : ic);
+    }
+  }
+
+  // the cell of the k-th listed solid
+  const int *cell_of_solid(int k) const { return &coords_[3 * k]; }
+
+  // visit(k) for every listed solid k in cell c and the cells next to it, each
+  // once, in an order that depends only on the input
+  template <class Visit> void around(const int c0[3], Visit visit) const
+  {
+    const int span[3] = {ncell_[0] > 1, ncell_[1] > 1, ncell_[2] > 1};
+    for (int oz = -span[2]; oz <= span[2]; oz++)
+      for (int oy = -span[1]; oy <= span[1]; oy++)
+        for (int ox = -span[0]; ox <= span[0]; ox++) {
+          const int off[3] = {ox, oy, oz};
+          int c[3];
+          bool inside = true;
+          for (int d = 0; d < 3; d++) {
+            c[d] = c0[d] + off[d];
+            if (c[d] < 0 || c[d] >= ncell_[d]) {
+              if (!periodic_[d]) inside = false;
+              c[d] = (c[d] + ncell_[d]) % ncell_[d];
+            }
+          }
+          if (!inside) continue;
+          for (int k = head_[index(c)]; k >= 0; k = next_[k]) visit(k);
+        }
+  }
+
+ private:
+  int ncell_[3];
+  double cell_len_[3], lo_[3];
+  bool periodic_[3];
+  std::vector<int> head_, next_, coords_;
+
+  int index(const int c[3]) const { return (c[2] * ncell_[1] + c[1]) * ncell_[0] + c[0]; }
+};
+
 // For every pair (a, b), a < b, of the listed solids with surface gap
 // |x_a - x_b| - r_a - r_b < range, call visit(a, b, e, gap) with e the unit
 // vector from b to a (minimum image). Pairs come in an order that depends only
@@ -36,62 +111,41 @@ void for_each_near_pair(const PeriodicBox &box, const std::vector<int> &solids,
 {
   double rmax = 0.0;
   for (int ib : solids) rmax = std::fmax(rmax, radius[ib]);
-  const double reach = 2.0 * rmax + range;
-  int ncell[3] = {1, 1, 1};
-  double cell_len[3] = {1.0, 1.0, 1.0};
-  for (int d = 0; d < box.dim; d++) {
-    int n = (int) (box.len[d] / reach);
-    if (n < 3) n = 1;    // fewer than 3 cells would visit a neighbour cell twice
-    ncell[d] = n;
-    cell_len[d] = box.len[d] / n;
-  }
-  const int ncells = ncell[0] * ncell[1] * ncell[2];
-  std::vector<int> head(ncells, -1), next(solids.size(), -1), coords(3 * solids.size(), 0);
-  // insert in reverse so every cell lists its solids in input order
-  for (int k = (int) solids.size() - 1; k >= 0; k--) {
-    const int ib = solids[k];
-    int c[3];
-    for (int d = 0; d < 3; d++) {
-      int ic = (int) std::floor((x[ib][d] - box.lo[d]) / cell_len[d]);
-      if (box.periodic[d]) ic = ((ic % ncell[d]) + ncell[d]) % ncell[d];
-      c[d] = ic < 0 ? 0 : (ic >= ncell[d] ? ncell[d] - 1 : ic);
-      coords[3 * k + d] = c[d];
-    }
-    const int cell = (c[2] * ncell[1] + c[1]) * ncell[0] + c[0];
-    next[k] = head[cell];
-    head[cell] = k;
-  }
-  const int span[3] = {ncell[0] > 1, ncell[1] > 1, ncell[2] > 1};
+  const CentreGrid grid(box, solids, x, 2.0 * rmax + range);
   for (int ka = 0; ka < (int) solids.size(); ka++) {
     const int a = solids[ka];
-    for (int oz = -span[2]; oz <= span[2]; oz++)
-      for (int oy = -span[1]; oy <= span[1]; oy++)
-        for (int ox = -span[0]; ox <= span[0]; ox++) {
-          const int off[3] = {ox, oy, oz};
-          int c[3];
-          bool inside = true;
-          for (int d = 0; d < 3; d++) {
-            c[d] = coords[3 * ka + d] + off[d];
-            if (c[d] < 0 || c[d] >= ncell[d]) {
-              if (!box.periodic[d]) inside = false;
-              c[d] = (c[d] + ncell[d]) % ncell[d];
-            }
-          }
-          if (!inside) continue;
-          for (int kb = head[(c[2] * ncell[1] + c[1]) * ncell[0] + c[0]]; kb >= 0; kb = next[kb]) {
-            if (kb <= ka) continue;
-            const int b = solids[kb];
-            double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
-            box.minimum_image(del);
-            const double r = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
-            const double gap = r - radius[a] - radius[b];
-            if (gap < range) {
-              const double e[3] = {del[0] / r, del[1] / r, del[2] / r};
-              visit(a, b, e, gap);
-            }
-          }
-        }
+    grid.around(grid.cell_of_solid(ka), [&](int kb) {
+      if (kb <= ka) return;
+      const int b = solids[kb];
+      double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+      box.minimum_image(del);
+      const double r = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+      const double gap = r - radius[a] - radius[b];
+      if (gap < range) {
+        const double e[3] = {del[0] / r, del[1] / r, del[2] / r};
+        visit(a, b, e, gap);
+      }
+    });
   }
+}
+
+// For every listed solid whose surface is nearer to p than range (distance
+// from the centre below radius + range, minimum image; negative inside),
+// visit(ib, distance). The grid must have been built with reach >= max(r) + range.
+template <class Visit>
+void for_each_solid_near_point(const CentreGrid &grid, const PeriodicBox &box,
+                               const std::vector<int> &solids, const double *const *x,
+                               const double *radius, const double *p, double range, Visit visit)
+{
+  int c[3];
+  grid.cell_of(p, c);
+  grid.around(c, [&](int k) {
+    const int ib = solids[k];
+    double del[3] = {p[0] - x[ib][0], p[1] - x[ib][1], p[2] - x[ib][2]};
+    box.minimum_image(del);
+    const double dist = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]) - radius[ib];
+    if (dist < range) visit(ib, dist);
+  });
 }
 
 // Union-find with path halving and union by size
