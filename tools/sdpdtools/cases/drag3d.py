@@ -1,0 +1,121 @@
+"""B1 in 3D: drag on a fixed sphere in a simple cubic periodic array against the
+series of validation.md (Hasimoto's, extended by Sangani & Acrivos 1982),
+F/(6 pi eta a V) = 1/(1 - 1.7601 C^(1/3) + C - 1.5593 C^2 + 3.9799 C^(8/3)
+- 3.0734 C^(10/3)), C = 4 pi a^3/(3 L^3): 3 % for C <= 0.3.
+
+As in drag2d, the flow is driven by a body force g on the fluid only; the series
+is for a mean pressure gradient, which also pushes on the solid, so the drag
+compared is F = F_sphere + g rho0 4/3 pi a^3 (= g rho0 L^3 at steady state), V
+the mean velocity over the whole cell. No-slip extrapolation with beta_max 10,
+background pressure 5 (see BACKGROUND_PRESSURE).
+
+Resolution (reduced for this machine, where a 3D step costs ~3.6 us per
+particle): the spacing is the smaller of a/6 and a sixth of the narrowest gap
+L - 2a (validation.md asks for ~15 across it, which at C = 0.3 would be 0.7
+million particles). The quick form (C = 0.1, a/dx = 4.6, 16 particles per side)
+is a coarse check with a 10 % limit.
+"""
+import math
+import os
+import subprocess
+
+from ..lammps import TOP, run, read_fix_ave_time
+from ..report import results_dir, save_png
+
+NAME = "drag3d"
+SUMMARY = "drag on a simple cubic array of spheres vs the Hasimoto/Sangani-Acrivos series (3 % for C <= 0.3)"
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.drag3d")
+BUILDER = os.path.join(TOP, "tools", "build_suspension")
+SPHERE = 4.0 * math.pi / 3.0    # volume of the unit sphere
+# background pressure, 0.35 of the Tait p0 = rho c^2/7 at c = 10: without it the
+# cubic fluid lattice of the data file rearranged once under the flow (C = 0.1,
+# a/dx = 4.6, t = 12-28: the mean velocity overshot by 40 % before it settled)
+BACKGROUND_PRESSURE = 5.0
+
+
+def reference(C):
+    """F/(eta V) of the simple cubic array (a = 1)."""
+    x = C ** (1.0 / 3.0)
+    return 6.0 * math.pi / (1.0 - 1.7601 * x + C - 1.5593 * C ** 2 + 3.9799 * C ** (8.0 / 3.0)
+                            - 3.0734 * C ** (10.0 / 3.0))
+
+
+def setup(work, C, per_side):
+    L = (SPHERE / C) ** (1.0 / 3.0)
+    dx = L / per_side
+    os.makedirs(work, exist_ok=True)
+    data = os.path.join(work, "data.drag")
+    # the input's h = 1.33 dx, r_c = 3 h: the boundary layer must reach 4 dx
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "3", "--box", repr(L), repr(L), repr(L),
+                    "--dx", repr(dx), "--rc", repr(4.0 * dx), "--radius", "1", "--count", "1",
+                    "--lattice", "-o", data], check=True, capture_output=True)
+    return L, dx, data
+
+
+def per_side_for(C, per_radius=6.0, per_gap=6.0):
+    L = (SPHERE / C) ** (1.0 / 3.0)
+    return int(math.ceil(L / min(1.0 / per_radius, (L - 2.0) / per_gap)))
+
+
+def settle_time(C, L):
+    """Six relaxation times rho V_fluid/(eta K) of the mean flow plus a viscous
+    diffusion time over the cell (eta = rho = 1), plus 26: the slower approach
+    seen at C = 0.1, a/dx = 4.6 (the mean velocity within +-0.5 % from t = 20)."""
+    return 6.0 * (L ** 3 - SPHERE) / reference(C) + L * L / (2 * math.pi ** 2) + 26.0
+
+
+def drag(work, C, per_side):
+    wd = os.path.join(work, f"C{C:g}_n{per_side}")
+    L, dx, data = setup(wd, C, per_side)
+    # body force for a mean velocity of about 0.01 (Re ~ 0.01, Ma ~ 0.001 at c = 10)
+    g = 0.01 * reference(C) / (L ** 3 - SPHERE)
+    run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=g, tend=settle_time(C, L), pb=BACKGROUND_PRESSURE))
+    # four windows of a quarter of the run each: the last gives K, the one
+    # before shows whether the flow was steady
+    windows = read_fix_ave_time(os.path.join(wd, "drag.dat"))
+    K = [(row[2] + g * SPHERE) / row[1] for row in windows[-2:]]
+    return K[1], K[0], 1.0 / dx
+
+
+def check_steady(v, case, C, K, K_before):
+    v.check(case, K, K_before, 1.0, what=f"C={C:g} steady: F/(eta V) over the last quarter of the run "
+            "against the quarter before")
+
+
+def quick(work, v):
+    K, K_before, a_dx = drag(work, 0.1, 16)
+    case = NAME + "-quick"
+    v.check(case, K, reference(0.1), 10.0,
+            what=f"C=0.1 F/(eta V), coarse: a/dx = {a_dx:.1f}, 16 particles per side")
+    check_steady(v, case, 0.1, K, K_before)
+
+
+def full(work, v):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    cs = [0.05, 0.1, 0.2, 0.3]
+    ours = []
+    rows = []
+    for C in cs:
+        n = per_side_for(C)
+        K, K_before, a_dx = drag(work, C, n)
+        L = (SPHERE / C) ** (1.0 / 3.0)
+        v.check(NAME, K, reference(C), 3.0,
+                what=f"C={C:g} F/(eta V) ({n} particles per side, a/dx = {a_dx:.1f}, "
+                f"{(L - 2.0) * a_dx:.1f} across the gap)")
+        check_steady(v, NAME, C, K, K_before)
+        ours.append(K)
+        rows.append((C, n, a_dx, K, reference(C)))
+    with open(os.path.join(results_dir(NAME), "drag3d.dat"), "w") as f:
+        f.write("# C  particles_per_side  a/dx  F/(eta V)  series\n")
+        for r in rows:
+            f.write(" ".join(f"{x:.6g}" for x in r) + "\n")
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    grid = [0.01 + 0.0025 * k for k in range(137)]
+    ax.semilogy(grid, [reference(c) for c in grid], "k-", label="series (Hasimoto, Sangani & Acrivos)")
+    ax.semilogy(cs, ours, "o", label="SDPD, no-slip extrapolation")
+    ax.set_xlabel("C = 4 pi a^3 / (3 L^3)")
+    ax.set_ylabel("F / (eta V)")
+    ax.legend()
+    save_png(fig, os.path.join(results_dir(NAME), "drag3d.png"))
