@@ -67,6 +67,17 @@ inline double repulsion(double f0, double tau, double s)
   return f0 * tau / std::expm1(tau * s);
 }
 
+// normal relative velocity u = (va - vb).e and inverse reduced mass 1/mu of a pair
+inline void squeeze_mode(const double e[3], const double va[3], const double ima[3], const double vb[3],
+                         const double imb[3], double &u, double &inv_mu)
+{
+  u = inv_mu = 0.0;
+  for (int d = 0; d < 3; d++) {
+    u += (va[d] - vb[d]) * e[d];
+    inv_mu += e[d] * e[d] * (ima[d] + imb[d]);
+  }
+}
+
 // Implicit squeeze update of one pair over a sub-step: k = c dt_s, e unit
 // vector from b to a, inverse masses per component (0 for prescribed motion),
 // held the impulse on a this pair has already given in the sub-step (0 on the
@@ -77,11 +88,8 @@ inline double repulsion(double f0, double tau, double s)
 inline double implicit_squeeze(double k, double held, const double e[3], double va[3],
                                const double ima[3], double vb[3], const double imb[3])
 {
-  double u = 0.0, inv_mu = 0.0;
-  for (int d = 0; d < 3; d++) {
-    u += (va[d] - vb[d]) * e[d];
-    inv_mu += e[d] * e[d] * (ima[d] + imb[d]);
-  }
+  double u, inv_mu;
+  squeeze_mode(e, va, ima, vb, imb, u, inv_mu);
   const double impulse = -(held + k * u) / (1.0 + k * inv_mu);
   for (int d = 0; d < 3; d++) {
     va[d] += impulse * ima[d] * e[d];
@@ -95,11 +103,8 @@ inline double implicit_squeeze(double k, double held, const double e[3], double 
 inline double squeeze_residual(double k, double held, const double e[3], const double va[3],
                                const double ima[3], const double vb[3], const double imb[3])
 {
-  double u = 0.0, inv_mu = 0.0;
-  for (int d = 0; d < 3; d++) {
-    u += (va[d] - vb[d]) * e[d];
-    inv_mu += e[d] * e[d] * (ima[d] + imb[d]);
-  }
+  double u, inv_mu;
+  squeeze_mode(e, va, ima, vb, imb, u, inv_mu);
   return (held + k * u) * inv_mu / (1.0 + k * inv_mu);
 }
 
