@@ -109,6 +109,33 @@ TEST(BodyPairs, PointQueryMatchesBruteForce)
       }
 }
 
+// a few small solids in a huge box: the grid stays small (it would otherwise
+// have ~10^10 cells in 3D) and the pairs are still exactly the brute-force ones
+TEST(BodyPairs, SparseBoxKeepsTheGridSmall)
+{
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  SDPD::PeriodicBox box{{0.0, 0.0, 0.0}, {2000.0, 1500.0, 1800.0}, {true, false, true}, 3};
+  const int n = 300;
+  std::vector<double> storage(3 * n), r(n, 0.05);
+  std::vector<double *> x(n);
+  std::vector<int> solids;
+  for (int i = 0; i < n; i++) {
+    x[i] = &storage[3 * i];
+    // in clumps, so that some pairs are near
+    const int clump = i / 10;
+    for (int d = 0; d < 3; d++)
+      x[i][d] = std::fmod(37.0 * (clump + 1) * (d + 1), box.len[d]) + 0.3 * u(rng);
+    solids.push_back(i);
+  }
+  PairSet found;
+  SDPD::for_each_near_pair(box, solids, x.data(), r.data(), 0.1,
+                           [&](int a, int b, const double *, double) { found.insert({a, b}); });
+  const PairSet expect = brute_force(box, solids, x, r, 0.1);
+  EXPECT_GT(expect.size(), 10u);
+  EXPECT_EQ(found, expect);
+}
+
 TEST(BodyPairs, DisjointSets)
 {
   SDPD::DisjointSets s(7);

@@ -522,7 +522,7 @@ void FixRigidNoslipBoundary::check_setup()
   const SDPD::PeriodicBox box = periodic_box();
   double radius_max = 0.0;
   for (int ib : spheres) radius_max = MAX(radius_max, body_radius[ib]);
-  const SDPD::CentreGrid grid(box, spheres, xcm, MAX(radius_max, 1e-300));
+  const SDPD::CentreGrid grid(box, spheres, xcm, radius_max);
 
   // overlapping solids
   auto overlap = [&](int a, int b, double gap) {

@@ -39,8 +39,18 @@ class CentreGrid {
       lo_[d] = box.lo[d];
       periodic_[d] = box.periodic[d];
     }
+    // cells at least reach wide, but not many more cells than solids (a large
+    // box of small solids would otherwise allocate a huge, empty grid)
+    const double cells_max = 8.0 * (double) solids.size() + 27.0;
+    double per_dim[3] = {1.0, 1.0, 1.0}, total = 1.0;
     for (int d = 0; d < box.dim; d++) {
-      int n = (int) (box.len[d] / reach);
+      per_dim[d] = reach > 0.0 ? std::floor(box.len[d] / reach) : 1.0;
+      if (!(per_dim[d] >= 1.0)) per_dim[d] = 1.0;
+      total *= per_dim[d];
+    }
+    const double shrink = total > cells_max ? std::pow(total / cells_max, 1.0 / box.dim) : 1.0;
+    for (int d = 0; d < box.dim; d++) {
+      int n = (int) std::fmax(1.0, std::floor(per_dim[d] / shrink));
       if (n < 3) n = 1;    // fewer than 3 cells would visit a neighbour cell twice
       ncell_[d] = n;
       cell_len_[d] = box.len[d] / n;
