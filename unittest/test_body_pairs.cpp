@@ -25,6 +25,28 @@ PairSet brute_force(const SDPD::PeriodicBox &box, const std::vector<int> &solids
     }
   return out;
 }
+
+// n solids at random in the box, radii r0 + dr u; every one listed except
+// those with index % every == left_out (not every body takes part)
+struct RandomSolids {
+  std::vector<double> storage, r;
+  std::vector<double *> x;
+  std::vector<int> listed;
+  double rmax = 0.0;
+  RandomSolids(const SDPD::PeriodicBox &box, int n, double r0, double dr, int every, int left_out,
+               std::mt19937 &rng) :
+      storage(3 * n), r(n), x(n)
+  {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < n; i++) {
+      x[i] = &storage[3 * i];
+      for (int d = 0; d < 3; d++) x[i][d] = box.lo[d] + (d < box.dim ? u(rng) * box.len[d] : 0.0);
+      r[i] = r0 + dr * u(rng);
+      rmax = std::max(rmax, r[i]);
+      if (i % every != left_out) listed.push_back(i);
+    }
+  }
+};
 }    // namespace
 
 // random polydisperse solids in boxes from 1 to many cells per side, periodic or
@@ -32,22 +54,16 @@ PairSet brute_force(const SDPD::PeriodicBox &box, const std::vector<int> &solids
 TEST(BodyPairs, CellListMatchesBruteForce)
 {
   std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int dim : {2, 3})
     for (double side : {5.0, 9.0, 23.0})
       for (bool periodic : {true, false}) {
         SDPD::PeriodicBox box{{-1.0, 2.0, 0.0}, {side, side * 1.1, dim == 3 ? side : 1.0},
                               {periodic, true, periodic}, dim};
         const int n = dim == 2 ? (int) (0.3 * side * side) : (int) (0.1 * side * side * side);
-        std::vector<double> storage(3 * n), r(n);
-        std::vector<double *> x(n);
-        std::vector<int> solids;
-        for (int i = 0; i < n; i++) {
-          x[i] = &storage[3 * i];
-          for (int d = 0; d < 3; d++) x[i][d] = box.lo[d] + (d < dim ? u(rng) * box.len[d] : 0.0);
-          r[i] = 0.3 + 0.4 * u(rng);
-          if (i % 7 != 3) solids.push_back(i);    // not every body takes part
-        }
+        const RandomSolids set(box, n, 0.3, 0.4, 7, 3, rng);
+        const auto &x = set.x;
+        const auto &r = set.r;
+        const auto &solids = set.listed;
         const double range = 0.5;
         PairSet found;
         int visits = 0;
@@ -76,17 +92,11 @@ TEST(BodyPairs, PointQueryMatchesBruteForce)
         SDPD::PeriodicBox box{{0.5, -3.0, 1.0}, {side * 1.2, side, dim == 3 ? side : 1.0},
                               {periodic, !periodic, true}, dim};
         const int n = dim == 2 ? (int) (0.2 * side * side) : (int) (0.05 * side * side * side) + 1;
-        std::vector<double> storage(3 * n), r(n);
-        std::vector<double *> x(n);
-        std::vector<int> solids;
-        double rmax = 0.0;
-        for (int i = 0; i < n; i++) {
-          x[i] = &storage[3 * i];
-          for (int d = 0; d < 3; d++) x[i][d] = box.lo[d] + (d < dim ? u(rng) * box.len[d] : 0.0);
-          r[i] = 0.4 + 0.6 * u(rng);
-          rmax = std::max(rmax, r[i]);
-          if (i % 5 != 1) solids.push_back(i);
-        }
+        const RandomSolids set(box, n, 0.4, 0.6, 5, 1, rng);
+        const auto &x = set.x;
+        const auto &r = set.r;
+        const auto &solids = set.listed;
+        const double rmax = set.rmax;
         for (double range : {0.0, 0.3}) {
           const SDPD::CentreGrid grid(box, solids, x.data(), rmax + range);
           for (int t = 0; t < 200; t++) {
