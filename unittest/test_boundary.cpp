@@ -32,15 +32,52 @@ TEST(NoslipVelocity, ExtrapolatesToTheSurfaceVelocity)
   double rec[B_NCOL], out[3];
   disk_record(a, rb, V, W, rec);
   const double del[3] = {rf[0] - rb[0], rf[1] - rb[1], rf[2] - rb[2]};
-  const double beta = noslip_relative_velocity(del, rec, vf, 10.0, out);
-  EXPECT_NEAR(beta, 1.0 + db / df, 1e-14);
-  const double vs[3] = {V[0], V[1] + W * a, 0.0};    // V + Omega x (s - R), s = (a, 0)
-  for (int d = 0; d < 3; d++) {
-    EXPECT_NEAR(out[d], beta * (vf[d] - vs[d]), 1e-14);
-    const double vb = vf[d] - out[d];
-    const double at_surface = vb + (vf[d] - vb) * db / (db + df);
-    EXPECT_NEAR(at_surface, vs[d], 1e-14);
+  for (const auto mode : {EXTRAPOLATE_RIGID, EXTRAPOLATE_SURFACE}) {
+    const double beta = noslip_relative_velocity(del, rec, vf, 10.0, out, mode);
+    EXPECT_NEAR(beta, 1.0 + db / df, 1e-14);
+    const double vs[3] = {V[0], V[1] + W * a, 0.0};    // V + Omega x (s - R), s = (a, 0)
+    for (int d = 0; d < 3; d++) {
+      EXPECT_NEAR(out[d], beta * (vf[d] - vs[d]), 1e-14);
+      const double vb = vf[d] - out[d];
+      const double at_surface = vb + (vf[d] - vb) * db / (db + df);
+      EXPECT_NEAR(at_surface, vs[d], 1e-14);
+    }
   }
+}
+
+// fluid moving with the solid's rigid motion, f and b off each other's ray:
+// extrapolate rigid gives no relative velocity along e = del/|del| (so no
+// form-B friction), the published surface form does
+TEST(NoslipVelocity, RigidCoRotationHasNoFriction)
+{
+  const double a = 1.0, V[3] = {0.1, -0.2, 0.0}, W = 0.5;
+  const double rb[3] = {0.8 * std::cos(0.3), 0.8 * std::sin(0.3), 0.0};
+  const double rf[3] = {1.2 * std::cos(-0.2), 1.2 * std::sin(-0.2), 0.0};
+  const double vf[3] = {V[0] - W * rf[1], V[1] + W * rf[0], 0.0};    // V + Omega x r_f
+  const double del[3] = {rf[0] - rb[0], rf[1] - rb[1], rf[2] - rb[2]};
+  double rec[B_NCOL], rigid[3], surface[3];
+  disk_record(a, rb, V, W, rec);
+  noslip_relative_velocity(del, rec, vf, 10.0, rigid, EXTRAPOLATE_RIGID);
+  noslip_relative_velocity(del, rec, vf, 10.0, surface, EXTRAPOLATE_SURFACE);
+  const double along_rigid = rigid[0] * del[0] + rigid[1] * del[1];
+  const double along_surface = surface[0] * del[0] + surface[1] * del[1];
+  EXPECT_NEAR(along_rigid, 0.0, 1e-15);
+  // the surface form sees the fluid slide past b at W (d_f + d_b) along the tangent at s
+  EXPECT_GT(std::fabs(along_surface), 1e-2);
+}
+
+// without rotation the two forms are the same, wherever b sits
+TEST(NoslipVelocity, FormsAgreeWithoutRotation)
+{
+  const double a = 1.0, V[3] = {0.3, 0.1, 0.0}, vf[3] = {-0.2, 0.4, 0.0};
+  const double rb[3] = {0.0, -0.75, 0.0}, rf[3] = {0.5, -1.1, 0.0};
+  const double del[3] = {rf[0] - rb[0], rf[1] - rb[1], rf[2] - rb[2]};
+  double rec[B_NCOL], rigid[3], surface[3];
+  disk_record(a, rb, V, 0.0, rec);
+  const double b1 = noslip_relative_velocity(del, rec, vf, 10.0, rigid, EXTRAPOLATE_RIGID);
+  const double b2 = noslip_relative_velocity(del, rec, vf, 10.0, surface, EXTRAPOLATE_SURFACE);
+  EXPECT_DOUBLE_EQ(b1, b2);
+  for (int d = 0; d < 3; d++) EXPECT_NEAR(rigid[d], surface[d], 1e-15);
 }
 
 // the cap, and a fluid particle inside the solid, both give beta_max

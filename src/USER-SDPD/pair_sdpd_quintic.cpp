@@ -65,7 +65,7 @@ const char cite_sdpd_quintic[] =
 
 PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
     Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
-    check_every(100), beta_max(1.5), bb(0), uniform_kernel(false), solids(nullptr), solid(nullptr),
+    check_every(100), beta_max(1.5), bb(0), extrapolation(SDPD::EXTRAPOLATE_RIGID), uniform_kernel(false), solids(nullptr), solid(nullptr),
     bdata(nullptr),
     rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
     nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
@@ -285,6 +285,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
 
   const SDPD::PairForce pf(dim, viscosity, thermal_energy(), update->dt);
   const bool bb_pairs = bb != 0;
+  const auto mode = static_cast<SDPD::Extrapolation>(extrapolation);
   const uint32_t useed = uint32_t(seed);
   const SDPD::Ziggurat &zig = SDPD::Ziggurat::table();
   const bigint step = update->ntimestep;
@@ -342,7 +343,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
         const double sgn = i_fluid ? 1.0 : -1.0;
         const double del_fb[3] = {sgn * dx, sgn * dy, sgn * dz};
         double dv[3];
-        const double beta = SDPD::noslip_relative_velocity(del_fb, bdata[bd], v[fl], beta_max, dv);
+        const double beta = SDPD::noslip_relative_velocity(del_fb, bdata[bd], v[fl], beta_max, dv, mode);
         if (THERMAL) noise_scale = std::sqrt(beta);
         dvx = sgn * dv[0];
         dvy = sgn * dv[1];
@@ -540,6 +541,7 @@ void PairSDPDQuintic::settings(int narg, char **arg)
   check_every = 100;
   beta_max = 1.5;
   bb = 0;
+  extrapolation = SDPD::EXTRAPOLATE_RIGID;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -557,6 +559,12 @@ void PairSDPDQuintic::settings(int narg, char **arg)
       beta_max = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (beta_max < 1.0)
         error->all(FLERR, "Pair style sdpd/quintic: beta_max must be >= 1, got {}", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "extrapolate") == 0) {
+      if (strcmp(arg[iarg + 1], "rigid") == 0) extrapolation = SDPD::EXTRAPOLATE_RIGID;
+      else if (strcmp(arg[iarg + 1], "surface") == 0) extrapolation = SDPD::EXTRAPOLATE_SURFACE;
+      else
+        error->all(FLERR, "Pair style sdpd/quintic: extrapolate must be rigid or surface, got {}",
+                   arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "bb") == 0) {
       bb = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "check_every") == 0) {
@@ -728,6 +736,7 @@ void PairSDPDQuintic::write_restart_settings(FILE *fp)
   fwrite(&beta_max, sizeof(double), 1, fp);
   fwrite(&bb, sizeof(int), 1, fp);
   fwrite(&mix_flag, sizeof(int), 1, fp);
+  fwrite(&extrapolation, sizeof(int), 1, fp);
 }
 
 void PairSDPDQuintic::read_restart_settings(FILE *fp)
@@ -742,6 +751,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &beta_max, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &bb, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &extrapolation, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&temperature, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&viscosity, 1, MPI_DOUBLE, 0, world);
@@ -752,6 +762,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
   MPI_Bcast(&beta_max, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&bb, 1, MPI_INT, 0, world);
   MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&extrapolation, 1, MPI_INT, 0, world);
 }
 
 void PairSDPDQuintic::write_data(FILE *fp)

@@ -65,6 +65,7 @@ class PairSDPDQuintic : public Pair {
   int check_every;       // steps between acceleration time-step checks (0 = off)
   double beta_max;       // cap of the no-slip velocity extrapolation (Morris et al.)
   int bb;                // boundary particles of different solids interact (BB model)
+  int extrapolation;     // SDPD::Extrapolation of the no-slip velocity (rigid or surface)
   bool uniform_kernel;   // one cutoff for all type pairs (set in setup()): batch kernel
 
   // solids of fix rigid/noslip-boundary (none: plain fluid)

@@ -23,16 +23,31 @@ enum BoundaryColumn {
   B_NCOL = 14
 };
 
-// v_f - v_b for a fluid particle f and a boundary particle b, with v_b the
-// artificial velocity that makes the relative velocity vanish on the tangent
-// plane at the surface point s closest to f:
-//   v_f - v_b = beta (v_f - v_s),  beta = min(beta_max, 1 + d_b/d_f),
-//   v_s = V + Omega x (s - R)
-// del_fb = r_f - r_b. Returns beta (beta_max when f is inside the solid, d_f <= 0):
-// the pair's friction is beta times that of a fluid pair, so at T > 0 its
-// random force must be sqrt(beta) times larger (fluctuation-dissipation).
+// How the boundary particle's artificial velocity v_b is extrapolated from
+// the fluid particle's v_f. With u(r) = V + Omega x (r - R) the solid's rigid
+// velocity field, s the surface point closest to f and beta = 1 + d_b/d_f
+// (capped at beta_max):
+//   SURFACE (method.md 2, the published form): v_b = v_s - (beta - 1)(v_f - v_s),
+//     v_s = u(s), so  v_f - v_b = beta (v_f - u(s));
+//   RIGID: the velocity relative to the rigid motion, w = v - u, is what is
+//     extrapolated: v_b = u(r_b) - (beta - 1) w_f, so
+//     v_f - v_b = beta (v_f - u(r_f)) + u(r_f) - u(r_b).
+// Both vanish on the tangent plane at s and agree for a translating solid and
+// for b on the ray from the centre through f. They differ for a rotating solid:
+// for a fluid co-rotating rigidly, SURFACE leaves a relative velocity (a
+// spurious friction) where RIGID gives e.(v_f - v_b) = 0, and RIGID's friction
+// couples f to the body's Omega through (r_b - R) x e both ways (symmetric, as
+// fluctuation-dissipation needs); SURFACE's torque on a disk spinning in
+// viscous fluid is 14 % low at dx = a/5 (validation B3), RIGID's 2 %.
+enum Extrapolation { EXTRAPOLATE_RIGID = 0, EXTRAPOLATE_SURFACE = 1 };
+
+// v_f - v_b for a fluid particle f and a boundary particle b, del_fb = r_f - r_b.
+// Returns beta (beta_max when f is inside the solid, d_f <= 0): the pair's
+// friction is beta times that of a fluid pair, so at T > 0 its random force
+// must be sqrt(beta) times larger (fluctuation-dissipation).
 inline double noslip_relative_velocity(const double del_fb[3], const double *b, const double vf[3],
-                                       double beta_max, double out[3])
+                                       double beta_max, double out[3],
+                                       Extrapolation mode = EXTRAPOLATE_RIGID)
 {
   const double rel[3] = {del_fb[0] - b[B_CENTER], del_fb[1] - b[B_CENTER + 1],
                          del_fb[2] - b[B_CENTER + 2]};    // r_f - R
@@ -52,12 +67,27 @@ inline double noslip_relative_velocity(const double del_fb[3], const double *b, 
     df = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - db;
     for (int d = 0; d < 3; d++) sR[d] = rel[d] - df * n[d];
   }
-  const double *V = b + B_VEL, *W = b + B_OMEGA;
-  const double vs[3] = {V[0] + W[1] * sR[2] - W[2] * sR[1], V[1] + W[2] * sR[0] - W[0] * sR[2],
-                        V[2] + W[0] * sR[1] - W[1] * sR[0]};
   double beta = beta_max;
   if (df > 0.0 && 1.0 + db / df < beta_max) beta = 1.0 + db / df;
-  for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - vs[d]);
+
+  const double *V = b + B_VEL, *W = b + B_OMEGA;
+  // the rigid velocity u(R + arm) of the solid
+  auto rigid = [V, W](const double arm[3], double u[3]) {
+    u[0] = V[0] + W[1] * arm[2] - W[2] * arm[1];
+    u[1] = V[1] + W[2] * arm[0] - W[0] * arm[2];
+    u[2] = V[2] + W[0] * arm[1] - W[1] * arm[0];
+  };
+  if (mode == EXTRAPOLATE_SURFACE) {
+    double vs[3];
+    rigid(sR, vs);
+    for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - vs[d]);
+  } else {
+    const double bR[3] = {-b[B_CENTER], -b[B_CENTER + 1], -b[B_CENTER + 2]};    // r_b - R
+    double uf[3], ub[3];
+    rigid(rel, uf);
+    rigid(bR, ub);
+    for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - uf[d]) + uf[d] - ub[d];
+  }
   return beta;
 }
 

@@ -83,7 +83,7 @@ def einstein(work, dx, thermal=False):
     return D.mean(), D.std(ddof=1) / math.sqrt(len(D))
 
 
-def simulate(work, dx, tend, nprocs=1, seed=2468):
+def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid"):
     """Run (or reuse the finished run in work with the same tend) and read it."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.disk")
@@ -94,7 +94,8 @@ def simulate(work, dx, tend, nprocs=1, seed=2468):
     tracer = next(int(w[0]) for w in atoms if w[2] == "2")
     nfluid = sum(w[2] == "1" for w in atoms)
     if not finished_run(work, tend):
-        run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed),
+        run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed,
+                             extrapolate=extrapolate),
             nprocs=nprocs)
     return trajectory(os.path.join(work, "trajectory.dat"), nfluid * dx * dx + math.pi)
 
