@@ -65,6 +65,8 @@ sdpd_error_test(seed "sdpd/quintic 0 1 0" "1 1 1 10 0.3"
                 "ERROR: Pair style sdpd/quintic: seed must be > 0, got 0")
 sdpd_error_test(form "sdpd/quintic 0 1 5 viscous C" "1 1 1 10 0.3"
                 "ERROR: Pair style sdpd/quintic: viscous must be A or B, got C")
+sdpd_error_test(extrapolate "sdpd/quintic 0 1 5 extrapolate tangent" "1 1 1 10 0.3"
+                "ERROR: Pair style sdpd/quintic: extrapolate must be rigid or surface, got tangent")
 sdpd_error_test(keyword "sdpd/quintic 0 1 5 foo 1" "1 1 1 10 0.3"
                 "ERROR: Pair style sdpd/quintic: unknown keyword foo")
 sdpd_error_test(rho0 "sdpd/quintic 0 1 5" "1 1 0 10 0.3"

@@ -20,9 +20,11 @@ BLOCKS contiguous pieces, each many times longer than the fit window):
   exact-Stokes value, C = pi/25) is printed;
 - convergence with resolution: D at successive dx equal within 2 combined
   standard errors;
-- printed, not checked: <omega^2> against kB T / I (the rotation is a few per
-  cent hot, see the pair style's doc page) and the rotational diffusion D_r
-  beside the unbounded 2D value kB T / (4 pi eta a^2).
+- the angular velocity variance <omega^2> against kB T / I with the disk's full
+  moment of inertia, 3 % (with the pair's extrapolate surface it was 10 % hot at
+  dx = 0.2, see the pair style's doc page);
+- printed, not checked: the rotational diffusion D_r beside the unbounded 2D
+  value kB T / (4 pi eta a^2).
 """
 import math
 import os
@@ -181,23 +183,29 @@ def references(total_mass):
 def check_run(v, label, res, ref):
     v.check(f"{NAME} {label}", res["v2"], ref["v2"], 3.0, fmt=".5g",
             what=f"<V_x^2> (+- {100 * res['v2_se'] / res['v2']:.2g}%), Maxwell-Boltzmann with the full disk mass")
-    print(f"{NAME} {label}: kurtosis of V {res['kurt']:.3f} (Gaussian 3); <omega^2> {res['w2']:.4g} +- "
-          f"{res['w2_se']:.2g} vs kB T/I {ref['w2']:.4g} ({100 * (res['w2'] / ref['w2'] - 1):+.1f}%, "
-          f"information: see the pair style's doc page)", flush=True)
+    check_rotation(v, f"{NAME} {label}", res, ref, 3.0)
+    print(f"{NAME} {label}: kurtosis of V {res['kurt']:.3f} (Gaussian 3)", flush=True)
     print(f"{NAME} {label}: D {res['D']:.5g} +- {res['D_se']:.2g}; Einstein kB T/(eta K_dx) {ref['D_einstein']:.5g} "
           f"(K_dx/K(C) = {ref['D'] / ref['D_einstein']:.4f}); kB T/(eta K(C)) {ref['D']:.5g}; D_r {res['Dr']:.5g} +- "
           f"{res['Dr_se']:.2g}, unbounded kB T/(4 pi eta a^2) {ref['Dr_free']:.5g} (information)", flush=True)
+
+
+def check_rotation(v, case, res, ref, limit):
+    v.check(case, res["w2"], ref["w2"], limit, fmt=".5g",
+            what=f"<omega^2> (+- {100 * res['w2_se'] / res['w2']:.2g}%), equipartition with the full disk inertia")
 
 
 def quick(work, v):
     """dx 0.2 for 20 time units (53 000 steps, ~30 s): the disk's velocity variance
     against equipartition with its full mass, 8 % (about 3 standard errors
     here; before the no-slip pairs' random force was scaled by sqrt(beta) the
-    disk was 18 % too cold)."""
+    disk was 18 % too cold); and its angular velocity variance, 6 % (the
+    published extrapolate surface left it 10 % hot)."""
     res = analyse(simulate(work, 0.2, 20.0))
     ref = references(res["total_mass"])
     v.check(NAME + "-quick", res["v2"], ref["v2"], 8.0,
             what=f"<V_x^2> (+- {100 * res['v2_se'] / res['v2']:.2g}%), Maxwell-Boltzmann with the full disk mass")
+    check_rotation(v, NAME + "-quick", res, ref, 6.0)
 
 
 def full(work, v, runs=RUNS):
