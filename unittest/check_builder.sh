@@ -116,4 +116,25 @@ run_snippet ell 20
 grep -q "Reading rigid body data for 1 bodies" log.ell || { echo "FAIL: infile not read"; exit 1; }
 expect_error "smallest radius of curvature" --box 12 12 --dx 0.2 --rc 0.9 --at 6 6 --ellipse 2 1 0
 expect_error "2D solids given with --at" --box 12 12 --dx 0.2 --rc 0.9 --count 1 --ellipse 2 1.5 0
+# a bcc fluid (3D): nearest neighbours at sqrt(3)/2 of the cell side, dx^3 per
+# particle, and the box must hold whole cells
+"$b" --dim 3 --box 3.4 3.4 3.4 --dx 0.16866136 --rc 0.7 --radius 1 --count 1 --lattice \
+  --fluid bcc -o data.bcc > /dev/null || { echo "FAIL: bcc fluid"; exit 1; }
+/usr/bin/python3 - data.bcc <<'PY' || { echo "FAIL: bcc lattice"; exit 1; }
+import sys
+import numpy as np
+rows = [l.split() for l in open(sys.argv[1])]
+start = next(k for k, w in enumerate(rows) if w and w[0] == "Atoms") + 2
+f = np.array([[float(v) for v in w[3:6]] for w in rows[start:] if len(w) == 9 and w[2] == "1"])
+cell, L = 0.16866136 * 2 ** (1 / 3), 3.4
+d = f[:200, None, :] - f[None, :, :]
+d -= L * np.round(d / L)
+r = np.sqrt((d ** 2).sum(-1))
+r[r == 0] = np.inf
+assert np.allclose(r.min(axis=1), np.sqrt(3) / 2 * cell, atol=1e-8), r.min(axis=1)[:5]
+# 2 sites per cell, 16^3 cells, minus those inside the sphere (+ dx/4)
+assert abs(len(f) / (2 * 16 ** 3) - (1 - 4 / 3 * np.pi * (1 + 0.25 * 0.16866136) ** 3 / L ** 3)) < 0.01
+PY
+expect_error "does not divide the box" --dim 3 --box 3.4 3.4 3.4 --dx 0.2 --rc 0.8 --count 1 --fluid bcc
+expect_error "for 3D boxes without walls" --dim 2 --box 8 8 --dx 0.1 --rc 0.45 --count 1 --fluid bcc
 echo "build_suspension: OK"

@@ -40,15 +40,24 @@ def reference(C):
                             - 3.0734 * C ** (10.0 / 3.0))
 
 
-def setup(work, C, per_side):
+def spacing(L, per_side, fluid):
+    """dx for per_side particles per side (cubic), or for the bcc lattice of about
+    the same dx whose cell side 2^(1/3) dx divides L"""
+    if fluid == "cubic":
+        return L / per_side
+    cells = max(1, round(per_side / 2.0 ** (1.0 / 3.0)))
+    return L / (cells * 2.0 ** (1.0 / 3.0))
+
+
+def setup(work, C, per_side, fluid="cubic"):
     L = (SPHERE / C) ** (1.0 / 3.0)
-    dx = L / per_side
+    dx = spacing(L, per_side, fluid)
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.drag")
     # the input's h = 1.33 dx, r_c = 3 h: the boundary layer must reach 4 dx
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "3", "--box", repr(L), repr(L), repr(L),
                     "--dx", repr(dx), "--rc", repr(4.0 * dx), "--radius", "1", "--count", "1",
-                    "--lattice", "-o", data], check=True, capture_output=True)
+                    "--lattice", "--fluid", fluid, "-o", data], check=True, capture_output=True)
     return L, dx, data
 
 
@@ -64,11 +73,11 @@ def settle_time(C, L):
     return 6.0 * (L ** 3 - SPHERE) / reference(C) + L * L / (2 * math.pi ** 2) + 26.0
 
 
-def drag(work, C, per_side, tend=None):
+def drag(work, C, per_side, tend=None, fluid="cubic"):
     """F/(eta V) over the last quarter and the quarter before, and a/dx; tend
     (default settle_time) lengthens a run whose last quarters still drift."""
-    wd = os.path.join(work, f"C{C:g}_n{per_side}")
-    L, dx, data = setup(wd, C, per_side)
+    wd = os.path.join(work, f"C{C:g}_n{per_side}" + ("" if fluid == "cubic" else "_" + fluid))
+    L, dx, data = setup(wd, C, per_side, fluid)
     if tend is None:
         tend = settle_time(C, L)
     # body force for a mean velocity of about 0.01 (Re ~ 0.01, Ma ~ 0.001 at c = 10)
