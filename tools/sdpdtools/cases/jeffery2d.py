@@ -17,9 +17,17 @@ centre), gammadot = 0.10575, eta = 8.46, c = 50, dx = 0.2, Re = gammadot A^2/nu
 box measures what the walls and the resolution do to a rotation rate (unbounded:
 exactly gammadot/2); its factor is printed, not applied.
 
-Measured (session 4, results/): p/q = 1.824 (+2.6 %), (p + q)/gammadot = 1.021
-(+2.1 %), half turn after 6.43 strain units (-1.75 %); the disk rotates at
-0.526 gammadot (+5.3 %), so part of the ellipse's excess speed is the box.
+Measured (results/): session 4, with the pair's extrapolate surface: p/q = 1.824
+(+2.6 %), (p + q)/gammadot = 1.021 (+2.1 %), half turn after 6.43 strain units
+(-1.75 %), the disk at 0.526 gammadot (+5.3 %): all PASS, but with both bodies
+turning too fast. Session 7, with extrapolate rigid (the default now, which
+fixes the torque on a spinning disk, B3): p/q = 1.814 (+2.0 %), (p + q)/gammadot
+= 0.939 (-6.1 %, FAIL), half turn 6.98 (+6.6 %, FAIL), the disk at 0.488
+gammadot (-2.4 %): both bodies now turn too slowly. Not understood yet: the
+held disk of torque2d (exact disk shape, dx = a/5, walls 10 a away) predicts a
+free rotation rate of -T(0)/slope = 0.499 gammadot; how much of the 2.4 % here
+is the walls (6 A away), the general-shape description or Re = 0.05 is not
+measured.
 """
 import math
 import os
