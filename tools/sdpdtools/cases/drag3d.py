@@ -7,13 +7,15 @@ As in drag2d, the flow is driven by a body force g on the fluid only; the series
 is for a mean pressure gradient, which also pushes on the solid, so the drag
 compared is F = F_sphere + g rho0 4/3 pi a^3 (= g rho0 L^3 at steady state), V
 the mean velocity over the whole cell. No-slip extrapolation with beta_max 10,
-background pressure 5 (see BACKGROUND_PRESSURE).
+background pressure 5 (see BACKGROUND_PRESSURE), the fluid relaxed from a
+shaken bcc lattice before the flow starts (see FLUID).
 
-Resolution (reduced for this machine, where a 3D step costs ~3.6 us per
-particle): the spacing is the smaller of a/6 and a sixth of the narrowest gap
-L - 2a (validation.md asks for ~15 across it, which at C = 0.3 would be 0.7
-million particles). The quick form (C = 0.1, a/dx = 4.6, 16 particles per side)
-is a coarse check with a 10 % limit.
+Resolution (reduced for this machine, where a 3D step costs ~2-3.6 us per
+particle): the spacing is about the smaller of a/6 and a sixth of the narrowest
+gap L - 2a (validation.md asks for ~15 across it, which at C = 0.3 would be 0.7
+million particles); with the bcc fluid, per_side sets the spacing of the bcc
+lattice of the nearest whole number of cells. The quick form (C = 0.1,
+a/dx = 4.7) is a coarse check with a 10 % limit.
 """
 import math
 import os
@@ -31,6 +33,13 @@ SPHERE = 4.0 * math.pi / 3.0    # volume of the unit sphere
 # cubic fluid lattice of the data file rearranged once under the flow (C = 0.1,
 # a/dx = 4.6, t = 12-28: the mean velocity overshot by 40 % before it settled)
 BACKGROUND_PRESSURE = 5.0
+# the fluid starts on a bcc lattice, shaken by up to 0.3 dx and relaxed at rest for
+# RELAX time units before the flow is switched on. A lattice fluid keeps
+# rearranging under the flow: on the simple cubic lattice F/(eta V) drifted for 100
+# time units and depended on the lattice (C = 0.1, a/dx 6: +3.0 % cubic, -5.6 %
+# bcc and drifting); from the relaxed bcc start it is steady within 1 % at every C.
+FLUID = "bcc"
+RELAX = 5.0
 
 
 def reference(C):
@@ -49,7 +58,7 @@ def spacing(L, per_side, fluid):
     return L / (cells * 2.0 ** (1.0 / 3.0))
 
 
-def setup(work, C, per_side, fluid="cubic"):
+def setup(work, C, per_side, fluid=FLUID):
     L = (SPHERE / C) ** (1.0 / 3.0)
     dx = spacing(L, per_side, fluid)
     os.makedirs(work, exist_ok=True)
@@ -73,7 +82,7 @@ def settle_time(C, L):
     return 6.0 * (L ** 3 - SPHERE) / reference(C) + L * L / (2 * math.pi ** 2) + 26.0
 
 
-def drag(work, C, per_side, tend=None, fluid="cubic", relax=0.0):
+def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX):
     """F/(eta V) over the last quarter and the quarter before, and a/dx; tend
     (default settle_time) lengthens a run whose last quarters still drift."""
     wd = os.path.join(work, f"C{C:g}_n{per_side}" + ("" if fluid == "cubic" else "_" + fluid)
@@ -100,36 +109,34 @@ def check_steady(v, case, C, K, K_before):
 def quick(work, v):
     K, K_before, a_dx = drag(work, 0.1, 16)
     case = NAME + "-quick"
-    v.check(case, K, reference(0.1), 10.0,
-            what=f"C=0.1 F/(eta V), coarse: a/dx = {a_dx:.1f}, 16 particles per side")
+    v.check(case, K, reference(0.1), 10.0, what=f"C=0.1 F/(eta V), coarse: a/dx = {a_dx:.1f}")
     check_steady(v, case, 0.1, K, K_before)
 
 
 def full(work, v):
+    report(v, [(C, per_side_for(C)) + drag(work, C, per_side_for(C)) for C in (0.05, 0.1, 0.2, 0.3)])
+
+
+def report(v, points):
+    """Checks, table and plot of points (C, per_side, K, K_before, a/dx); full()
+    runs them, or they come from runs made one by one with drag()."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    cs = [0.05, 0.1, 0.2, 0.3]
-    ours = []
-    rows = []
-    for C in cs:
-        n = per_side_for(C)
-        K, K_before, a_dx = drag(work, C, n)
+    for C, n, K, K_before, a_dx in points:
         L = (SPHERE / C) ** (1.0 / 3.0)
         v.check(NAME, K, reference(C), 3.0,
-                what=f"C={C:g} F/(eta V) ({n} particles per side, a/dx = {a_dx:.1f}, "
-                f"{(L - 2.0) * a_dx:.1f} across the gap)")
+                what=f"C={C:g} F/(eta V) (a/dx = {a_dx:.1f}, {(L - 2.0) * a_dx:.1f} across the gap)")
         check_steady(v, NAME, C, K, K_before)
-        ours.append(K)
-        rows.append((C, n, a_dx, K, reference(C)))
     with open(os.path.join(results_dir(NAME), "drag3d.dat"), "w") as f:
-        f.write("# C  particles_per_side  a/dx  F/(eta V)  series\n")
-        for r in rows:
-            f.write(" ".join(f"{x:.6g}" for x in r) + "\n")
+        f.write(f"# fluid {FLUID}, relaxed {RELAX:g} time units; C  per_side  a/dx  F/(eta V)  "
+                "(quarter before)  series\n")
+        for C, n, K, K_before, a_dx in points:
+            f.write(" ".join(f"{x:.6g}" for x in (C, n, a_dx, K, K_before, reference(C))) + "\n")
     fig, ax = plt.subplots(figsize=(6, 4.5))
     grid = [0.01 + 0.0025 * k for k in range(137)]
     ax.semilogy(grid, [reference(c) for c in grid], "k-", label="series (Hasimoto, Sangani & Acrivos)")
-    ax.semilogy(cs, ours, "o", label="SDPD, no-slip extrapolation")
+    ax.semilogy([p[0] for p in points], [p[2] for p in points], "o", label="SDPD, no-slip extrapolation")
     ax.set_xlabel("C = 4 pi a^3 / (3 L^3)")
     ax.set_ylabel("F / (eta V)")
     ax.legend()
