@@ -25,9 +25,15 @@ fixes the torque on a spinning disk, B3): p/q = 1.814 (+2.0 %), (p + q)/gammadot
 = 0.939 (-6.1 %, FAIL), half turn 6.98 (+6.6 %, FAIL), the disk at 0.488
 gammadot (-2.4 %): both bodies now turn too slowly. Not understood yet: the
 held disk of torque2d (exact disk shape, dx = a/5, walls 10 a away) predicts a
-free rotation rate of -T(0)/slope = 0.499 gammadot; how much of the 2.4 % here
-is the walls (6 A away), the general-shape description or Re = 0.05 is not
-measured.
+free rotation rate of -T(0)/slope = 0.499 gammadot. Checked by hand (the
+disk run of in.jeffery2d): the same disk given by its exact shape turns at
+0.4880 (so not the general-shape description), with beta_max 10 at 0.4895 (not
+the cap), and a free disk of radius 1 in torque2d's 20 x 20 box at 0.4894 (so
+not the confinement, 6 A vs 10 a). Its rate over successive 0.25-strain windows
+is 0.500, 0.498, 0.490, 0.484, 0.490, 0.495, 0.489, 0.479: right while the fluid
+is still on its initial lattice (torque2d's runs end at strain 0.42), then ~2 %
+slow with +-1 % scatter once the shear has disordered the fluid - the same kind
+of lattice dependence as drag3d showed in 3D. Not resolved.
 """
 import math
 import os
