@@ -9,6 +9,11 @@ form A are printed for comparison. Session 7 (same resolution, dx = a/5): rigid
 -104.3 against -106.3 (-1.9 %); surface -91.4 (-14 %, the same with the walls at
 rest, converging only as ~dx: -11.5 % and -4.2 % at dx = 0.2 and 0.1 in a
 10 x 10 box). The torque at Omega = 0 does not depend on the extrapolation.
+Longer (tend 20, strain 2.1, by hand with slope(work, "B", 20.0, 0.2, 20.0)):
+the slope stays at -105.3 ... -105.7 over the four quarters (-1.0 % at the end),
+but T(0) drifts from -5.56 to -5.20 (-7.6 %) as the disturbance reaches the
+walls and the shear disorders the fluid lattice; a free disk in the same box
+turns at 0.489 gammadot (see jeffery2d). The checks use tend 4.
 """
 import math
 import os
