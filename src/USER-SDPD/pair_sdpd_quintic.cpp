@@ -65,8 +65,8 @@ const char cite_sdpd_quintic[] =
 
 PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
     Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
-    check_every(100), beta_max(1.5), bb(0), extrapolation(SDPD::EXTRAPOLATE_RIGID), uniform_kernel(false), solids(nullptr), solid(nullptr),
-    bdata(nullptr),
+    check_every(100), beta_max(1.5), bb(0), extrapolation(SDPD::EXTRAPOLATE_RIGID),
+    uniform_kernel(false), solids(nullptr), solid(nullptr), bdata(nullptr),
     rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
     nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
     invd2(nullptr), fcheck(nullptr), comm_mode(COMM_DENSITY), dt_warned(0)

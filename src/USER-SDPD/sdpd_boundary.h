@@ -72,20 +72,20 @@ inline double noslip_relative_velocity(const double del_fb[3], const double *b, 
 
   const double *V = b + B_VEL, *W = b + B_OMEGA;
   // the rigid velocity u(R + arm) of the solid
-  auto rigid = [V, W](const double arm[3], double u[3]) {
+  auto rigid_velocity = [V, W](const double arm[3], double u[3]) {
     u[0] = V[0] + W[1] * arm[2] - W[2] * arm[1];
     u[1] = V[1] + W[2] * arm[0] - W[0] * arm[2];
     u[2] = V[2] + W[0] * arm[1] - W[1] * arm[0];
   };
   if (mode == EXTRAPOLATE_SURFACE) {
     double vs[3];
-    rigid(sR, vs);
+    rigid_velocity(sR, vs);
     for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - vs[d]);
   } else {
     const double bR[3] = {-b[B_CENTER], -b[B_CENTER + 1], -b[B_CENTER + 2]};    // r_b - R
     double uf[3], ub[3];
-    rigid(rel, uf);
-    rigid(bR, ub);
+    rigid_velocity(rel, uf);
+    rigid_velocity(bR, ub);
     for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - uf[d]) + uf[d] - ub[d];
   }
   return beta;
