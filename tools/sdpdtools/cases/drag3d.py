@@ -82,20 +82,33 @@ def settle_time(C, L):
     return 6.0 * (L ** 3 - SPHERE) / reference(C) + L * L / (2 * math.pi ** 2) + 26.0
 
 
+def run_dir(work, C, per_side, fluid=FLUID, relax=RELAX):
+    return os.path.join(work, f"C{C:g}_n{per_side}" + ("" if fluid == "cubic" else "_" + fluid)
+                        + (f"_relax{relax:g}" if relax else ""))
+
+
+def body_force(C, L):
+    """g for a mean velocity of about 0.01 (Re ~ 0.01, Ma ~ 0.001 at c = 10)"""
+    return 0.01 * reference(C) / (L ** 3 - SPHERE)
+
+
 def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX):
     """F/(eta V) over the last quarter and the quarter before, and a/dx; tend
     (default settle_time) lengthens a run whose last quarters still drift."""
-    wd = os.path.join(work, f"C{C:g}_n{per_side}" + ("" if fluid == "cubic" else "_" + fluid)
-                      + (f"_relax{relax:g}" if relax else ""))
+    wd = run_dir(work, C, per_side, fluid, relax)
     L, dx, data = setup(wd, C, per_side, fluid)
     if tend is None:
         tend = settle_time(C, L)
-    # body force for a mean velocity of about 0.01 (Re ~ 0.01, Ma ~ 0.001 at c = 10)
-    g = 0.01 * reference(C) / (L ** 3 - SPHERE)
-    run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=g, tend=tend, pb=BACKGROUND_PRESSURE,
-                             relax=relax))
-    # four windows of a quarter of the run each: the last gives K, the one
-    # before shows whether the flow was steady
+    run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=body_force(C, L), tend=tend,
+                         pb=BACKGROUND_PRESSURE, relax=relax))
+    return measured(wd, C, dx)
+
+
+def measured(wd, C, dx):
+    """(K, K_before, a/dx) of the finished run in wd: four windows of a quarter
+    of the run each; the last gives K, the one before shows whether the flow
+    was steady"""
+    g = body_force(C, (SPHERE / C) ** (1.0 / 3.0))
     windows = read_fix_ave_time(os.path.join(wd, "drag.dat"))
     K = [(row[2] + g * SPHERE) / row[1] for row in windows[-2:]]
     return K[1], K[0], 1.0 / dx
