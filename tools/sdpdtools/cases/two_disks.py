@@ -30,6 +30,17 @@ makes it narrower still (2.08 a). The open trajectory's start (gap 4 a) already
 drifts from Stokes': a 20-wide box is small for 2D's 1/r disturbances (the spec
 asks for 40 x 40).
 
+Session 7, with the pair's extrapolate rigid (now the default; it fixes the
+torque on a spinning disk): at dx = 0.2 the closed orbit crosses y_rel = 0 at
+x_rel = 2.83 a (-2.1 %, PASS; was 2.51) and keeps within 0.156 a of Stokes'
+path (was 0.356), but reaches the crossing at strain 8.43 instead of 7.18
+(+17.5 %; was +7.9 %): closer in shape, slower along the orbit (free disks
+also turn ~2 % slowly in sheared fluid, see jeffery2d). The open trajectory
+ends at y_rel = 1.03 a (+20 %, was +9.7 %), 0.262 a from Stokes'. dx = 0.1 (12 x
+12 box): x_rel 2.55 a (-11.7 %), strain 7.46 (+3.9 %), path 0.322 a: the
+finer run does not confirm the dx = 0.2 improvement - the 12-wide box (vs 20)
+may matter more than thought. ~65 min for the three runs on one core.
+
 Checks: the closed orbit crosses the line of the walls' motion (y_rel = 0)
 at the reference's x_rel, and the strain of the crossing; the open
 trajectory leaves with the reference's final offset y_rel (5 %); for both
