@@ -51,21 +51,17 @@ inline double noslip_relative_velocity(const double del_fb[3], const double *b, 
 {
   const double rel[3] = {del_fb[0] - b[B_CENTER], del_fb[1] - b[B_CENTER + 1],
                          del_fb[2] - b[B_CENTER + 2]};    // r_f - R
-  double n[3], df, db, sR[3];                             // sR = s - R
+  double n[3], df, db;
   if (b[B_RADIUS] > 0.0) {
     const double dist = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
     const double inv = dist > 0.0 ? 1.0 / dist : 0.0;
-    for (int d = 0; d < 3; d++) {
-      n[d] = rel[d] * inv;
-      sR[d] = b[B_RADIUS] * n[d];
-    }
+    for (int d = 0; d < 3; d++) n[d] = rel[d] * inv;
     df = dist - b[B_RADIUS];
     db = b[B_RADIUS] + b[B_CENTER] * n[0] + b[B_CENTER + 1] * n[1] + b[B_CENTER + 2] * n[2];
   } else {
     for (int d = 0; d < 3; d++) n[d] = b[B_NORMAL + d];
     db = b[B_DEPTH];
     df = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - db;
-    for (int d = 0; d < 3; d++) sR[d] = rel[d] - df * n[d];
   }
   double beta = beta_max;
   if (df > 0.0 && 1.0 + db / df < beta_max) beta = 1.0 + db / df;
@@ -78,6 +74,8 @@ inline double noslip_relative_velocity(const double del_fb[3], const double *b, 
     u[2] = V[2] + W[0] * arm[1] - W[1] * arm[0];
   };
   if (mode == EXTRAPOLATE_SURFACE) {
+    // s - R = (r_f - R) - d_f n, for the disk/sphere and the plane alike
+    const double sR[3] = {rel[0] - df * n[0], rel[1] - df * n[1], rel[2] - df * n[2]};
     double vs[3];
     rigid_velocity(sR, vs);
     for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - vs[d]);
