@@ -49,6 +49,11 @@ def reference(C):
                             - 3.0734 * C ** (10.0 / 3.0))
 
 
+def box_side(C):
+    """side L of the cubic cell holding one unit sphere at fraction C"""
+    return (SPHERE / C) ** (1.0 / 3.0)
+
+
 def spacing(L, per_side, fluid):
     """dx for per_side particles per side (cubic), or for the bcc lattice of about
     the same dx whose cell side 2^(1/3) dx divides L"""
@@ -59,7 +64,7 @@ def spacing(L, per_side, fluid):
 
 
 def setup(work, C, per_side, fluid=FLUID):
-    L = (SPHERE / C) ** (1.0 / 3.0)
+    L = box_side(C)
     dx = spacing(L, per_side, fluid)
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.drag")
@@ -71,7 +76,7 @@ def setup(work, C, per_side, fluid=FLUID):
 
 
 def per_side_for(C, per_radius=6.0, per_gap=6.0):
-    L = (SPHERE / C) ** (1.0 / 3.0)
+    L = box_side(C)
     return int(math.ceil(L / min(1.0 / per_radius, (L - 2.0) / per_gap)))
 
 
@@ -108,7 +113,7 @@ def measured(wd, C, dx):
     """(K, K_before, a/dx) of the finished run in wd: four windows of a quarter
     of the run each; the last gives K, the one before shows whether the flow
     was steady"""
-    g = body_force(C, (SPHERE / C) ** (1.0 / 3.0))
+    g = body_force(C, box_side(C))
     windows = read_fix_ave_time(os.path.join(wd, "drag.dat"))
     K = [(row[2] + g * SPHERE) / row[1] for row in windows[-2:]]
     return K[1], K[0], 1.0 / dx
@@ -137,7 +142,7 @@ def report(v, points):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     for C, n, K, K_before, a_dx in points:
-        L = (SPHERE / C) ** (1.0 / 3.0)
+        L = box_side(C)
         v.check(NAME, K, reference(C), 3.0,
                 what=f"C={C:g} F/(eta V) (a/dx = {a_dx:.1f}, {(L - 2.0) * a_dx:.1f} across the gap)")
         check_steady(v, NAME, C, K, K_before)
