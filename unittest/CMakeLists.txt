@@ -206,6 +206,11 @@ add_test(NAME tools:stokes2d
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stokes2d.py ${SDPD_DIR}/tools)
 set_tests_properties(tools:stokes2d PROPERTIES PASS_REGULAR_EXPRESSION "stokes2d: OK")
 
+# ---- the confined (channel) Stokes reference of torque2d and jeffery2d
+add_test(NAME tools:stokes_channel
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stokes_channel.py ${SDPD_DIR}/tools)
+set_tests_properties(tools:stokes_channel PROPERTIES PASS_REGULAR_EXPRESSION "stokes_channel: OK")
+
 # ---- centre atoms (build_suspension --centers): no effect on the dynamics, on the body centres
 add_test(NAME fix:centers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_centers.sh ${SDPD_DIR} $<TARGET_FILE:lmp> ${INPUTS}
