@@ -13,15 +13,9 @@ import sys
 import numpy as np
 
 sys.path.insert(0, sys.argv[1])
+from expectations import expect, finish  # noqa: E402
 from sdpdtools import stokes2d  # noqa: E402
 
-fails = []
-
-
-def expect(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        fails.append(what)
 
 
 U, Om, res = stokes2d.solve([0.3 + 0.7j], [1.5], gammadot=2.0, nterms=12, residual=True)
@@ -61,5 +55,4 @@ expect(abs(F / near(0.02) - 1) < 0.006, f"squeeze at gap 0.02: {F:.6g} vs near f
 expect(stokes2d.squeeze_force(0.5) < stokes2d.squeeze_force(0.3) < stokes2d.squeeze_force(0.1),
        "squeeze force grows as the gap closes")
 
-print("stokes2d: OK" if not fails else f"stokes2d: {len(fails)} FAILED")
-sys.exit(1 if fails else 0)
+finish("stokes2d")

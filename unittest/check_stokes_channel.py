@@ -15,15 +15,9 @@ import sys
 import numpy as np
 
 sys.path.insert(0, sys.argv[1])
+from expectations import expect, finish  # noqa: E402
 from sdpdtools import stokes_channel as sc  # noqa: E402
 
-fails = []
-
-
-def expect(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        fails.append(what)
 
 
 def image_sum(x, y, L, n=100000):
@@ -69,5 +63,4 @@ body = dict(vertices=sc.circle((5.0, 5.0), 1.0, 80), centre=(5.0, 5.0), free=Tru
 _, res = sc.solve([body], 10.0, 10.0, 5.0)
 expect(res < 1e-8, f"least-squares residual {res:.2g}")
 
-print("stokes_channel: OK" if not fails else f"stokes_channel: {len(fails)} FAILED")
-sys.exit(1 if fails else 0)
+finish("stokes_channel")

@@ -1,0 +1,16 @@
+"""The ok/FAIL lines of the Python checks and their closing verdict, which
+ctest matches ("NAME: OK")."""
+import sys
+
+_fails = []
+
+
+def expect(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        _fails.append(what)
+
+
+def finish(name):
+    print(f"{name}: OK" if not _fails else f"{name}: {len(_fails)} FAILED")
+    sys.exit(1 if _fails else 0)
