@@ -17,23 +17,23 @@ centre), gammadot = 0.10575, eta = 8.46, c = 50, dx = 0.2, Re = gammadot A^2/nu
 box measures what the walls and the resolution do to a rotation rate (unbounded:
 exactly gammadot/2); its factor is printed, not applied.
 
-Measured (results/): session 4, with the pair's extrapolate surface: p/q = 1.824
-(+2.6 %), (p + q)/gammadot = 1.021 (+2.1 %), half turn after 6.43 strain units
-(-1.75 %), the disk at 0.526 gammadot (+5.3 %): all PASS, but with both bodies
-turning too fast. Session 7, with extrapolate rigid (the default now, which
-fixes the torque on a spinning disk, B3): p/q = 1.814 (+2.0 %), (p + q)/gammadot
-= 0.939 (-6.1 %, FAIL), half turn 6.98 (+6.6 %, FAIL), the disk at 0.488
-gammadot (-2.4 %): both bodies now turn too slowly. Not understood yet: the
-held disk of torque2d (exact disk shape, dx = a/5, walls 10 a away) predicts a
-free rotation rate of -T(0)/slope = 0.499 gammadot. Checked by hand (the
-disk run of in.jeffery2d): the same disk given by its exact shape turns at
-0.4880 (so not the general-shape description), with beta_max 10 at 0.4895 (not
-the cap), and a free disk of radius 1 in torque2d's 20 x 20 box at 0.4894 (so
-not the confinement, 6 A vs 10 a). Its rate over successive 0.25-strain windows
-is 0.500, 0.498, 0.490, 0.484, 0.490, 0.495, 0.489, 0.479: right while the fluid
-is still on its initial lattice (torque2d's runs end at strain 0.42), then ~2 %
-slow with +-1 % scatter once the shear has disordered the fluid - the same kind
-of lattice dependence as drag3d showed in 3D. Not resolved.
+Reference: the rotation of the ellipse in this channel (walls 6 A from the centre,
+period 24 along x) from Stokes flow by boundary integrals (sdpdtools.stokes_channel,
+24 angles): p/q 1.8095, p + q 0.9905, half turn 6.624 strain units; Jeffery's
+unbounded values (1.778, 1, 6.545) are printed for information. The walls slow
+the ellipse by 1-2 % (most when aligned with the flow) and the disk to 0.4951.
+
+Measured (results/): session 4, with the pair's extrapolate surface: p/q = 1.824,
+(p + q)/gammadot = 1.021, half turn after 6.43 strain units, the disk at 0.526
+gammadot: all turning too fast (the spurious friction of extrapolate surface on
+rotating solids, see torque2d). Session 8, with extrapolate rigid (the default),
+against the confined reference: p/q 1.8139 (+0.24 %, PASS), (p + q)/gammadot
+0.9393 (-5.2 %, FAIL), half turn 6.977 (+5.3 %, FAIL); the disk at 0.4880
+(-1.4 % against its confined 0.4951). The shape of the orbit is right, its speed
+5 % slow. The disk's deficit is studied in
+examples/validation/torque2d/results/free_disk.txt: 2-3 % slow once the fluid is
+sheared past strain 0.5, not inertia, not the walls, shrinking with dx and with
+nu / (c dx); not resolved.
 """
 import math
 import os
@@ -43,9 +43,10 @@ import numpy as np
 
 from ..lammps import TOP, data_atoms, run, read_rows
 from ..report import results_dir, save_png
+from .. import stokes_channel
 
 NAME = "jeffery2d"
-SUMMARY = "ellipse (general shape) in shear vs Jeffery's orbit: rate ratio 5 %, half period 3 %"
+SUMMARY = "ellipse (general shape) in shear vs Stokes in the same channel: rate ratio 5 %, half period 3 %"
 SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.jeffery2d")
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 GAMMADOT = 0.10575
@@ -111,14 +112,56 @@ def jeffery_theta(strain, theta0, a, b):
     return np.interp(strain, fine, th)
 
 
+def confined_orbit(L=24.0, nangles=24):
+    """Stokes flow in the simulated channel (walls L apart, period L along x,
+    sdpdtools.stokes_channel): the ellipse's rotation rate at nangles angles over
+    [0, pi), returned as a callable rate(theta) (gammadot = 1; a short Fourier
+    series in 2 theta, the rate being pi-periodic), with its p, q (fitted as in
+    fit_rates) and the strain to turn by pi."""
+    th = math.pi * np.arange(nangles) / nangles
+    w = np.array([stokes_channel.ellipse_rotation(L, L, A, B, t) for t in th])
+    c = np.fft.rfft(w) / nangles
+
+    def rate(theta):
+        theta = np.asarray(theta, dtype=float)
+        out = np.full(theta.shape, c[0].real)
+        for n in range(1, nangles // 2):
+            out += 2.0 * (c[n] * np.exp(2j * n * theta)).real
+        return out
+
+    M = np.column_stack([np.sin(th) ** 2, np.cos(th) ** 2])
+    (p, q), *_ = np.linalg.lstsq(M, -w, rcond=None)
+    fine = np.linspace(0.0, math.pi, 4001)
+    half = np.trapezoid(1.0 / np.abs(rate(fine)), fine) if hasattr(np, "trapezoid") else \
+        np.trapz(1.0 / np.abs(rate(fine)), fine)
+    return rate, p, q, half
+
+
+def confined_theta(strain, theta0, rate, dstrain=0.005):
+    """The confined Stokes orbit theta(strain) from theta0 (RK4)."""
+    grid = np.arange(0.0, float(np.max(strain)) + dstrain, dstrain)
+    th = np.empty_like(grid)
+    th[0] = theta0
+    f = lambda t: float(rate(np.array(t)))  # noqa: E731
+    for k in range(len(grid) - 1):
+        t = th[k]
+        k1 = f(t)
+        k2 = f(t + 0.5 * dstrain * k1)
+        k3 = f(t + 0.5 * dstrain * k2)
+        k4 = f(t + dstrain * k3)
+        th[k + 1] = t + dstrain * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0
+    return np.interp(strain, grid, th)
+
+
 def quick(work, v):
     """0.6 strain units of the ellipse aligned with the flow in a 12-wide box: the
-    slow rotation rate q = B^2/(A^2+B^2) of Jeffery's orbit, 10 %."""
+    slow rotation rate (Jeffery's q = B^2/(A^2+B^2) = 0.36 unbounded; Stokes in
+    this channel, stokes_channel), 5 %."""
     strain, theta = simulate(work, "ellipse-quick", A, B, 0.6, L=12.0)
     keep = strain > 0.2
     rate = -np.polyfit(strain[keep], theta[keep], 1)[0]
-    v.check(NAME + "-quick", rate, B * B / (A * A + B * B), 10.0,
-            what="rotation rate / gammadot of the ellipse aligned with the flow (small box)")
+    v.check(NAME + "-quick", rate, -stokes_channel.ellipse_rotation(12.0, 12.0, A, B, 0.0), 5.0,
+            what="rotation rate / gammadot of the ellipse aligned with the flow (small box, confined Stokes)")
 
 
 def full(work, v, runs=None):
@@ -133,27 +176,38 @@ def full(work, v, runs=None):
         s_d, th_d = simulate(work, "disk", 1.75, 1.75, 2.0)
     keep = s_d > 0.3
     disk_rate = -np.polyfit(s_d[keep], th_d[keep], 1)[0]
+    disk_ref = -stokes_channel.disk_rotation(24.0, 24.0, 1.75)
     print(f"{NAME}: disk (A = B = 1.75) in the same box rotates at {disk_rate:.4f} gammadot "
-          f"(unbounded Stokes flow: 0.5): walls and resolution change rates by "
-          f"{100 * (disk_rate / 0.5 - 1):+.2f} % (information, not applied)", flush=True)
-    p, q = fit_rates(s_e, th_e)
-    v.check(NAME, p / q, (A / B) ** 2, 5.0, what="p/q (fastest / slowest rotation rate), Jeffery A^2/B^2")
-    v.check(NAME, p + q, 1.0, 3.0, what="(p + q)/gammadot, Jeffery 1")
-    t_half = half_turn(s_e, th_e)
+          f"(Stokes in this channel {disk_ref:.4f}, unbounded 0.5): {100 * (disk_rate / disk_ref - 1):+.2f} % "
+          "(information, not applied)", flush=True)
+    rate, p_c, q_c, half_c = confined_orbit()
     ref_half = math.pi * (A * A + B * B) / (A * B)
+    print(f"{NAME}: Stokes in the 24 x 24 channel: p/q {p_c / q_c:.4f}, p + q {p_c + q_c:.4f}, half turn "
+          f"{half_c:.4f}; unbounded (Jeffery) {(A / B) ** 2:.4f}, 1, {ref_half:.4f}", flush=True)
+    p, q = fit_rates(s_e, th_e)
+    v.check(NAME, p / q, p_c / q_c, 5.0, what="p/q (fastest / slowest rotation rate), confined Stokes")
+    v.check(NAME, p + q, p_c + q_c, 3.0, what="(p + q)/gammadot, confined Stokes")
+    print(f"{NAME} against Jeffery (unbounded): p/q {100 * (p / q / (A / B) ** 2 - 1):+.2f} %, p + q "
+          f"{100 * (p + q - 1):+.2f} % (information)", flush=True)
+    t_half = half_turn(s_e, th_e)
     if t_half is None:
         v.check_abs(NAME, 1.0, 0.0, what="the ellipse did not turn by pi")
     else:
-        v.check(NAME, t_half, ref_half, 3.0, what="strain to turn by pi, Jeffery pi (A^2+B^2)/(A B)")
+        v.check(NAME, t_half, half_c, 3.0, what="strain to turn by pi, confined Stokes")
+        print(f"{NAME} half turn against Jeffery's {ref_half:.4f}: {100 * (t_half / ref_half - 1):+.2f} % "
+              "(information)", flush=True)
     out_dir = results_dir(NAME)
     ref = jeffery_theta(s_e, th_e[0], A, B)
+    ref_c = confined_theta(s_e, th_e[0], rate)
     with open(os.path.join(out_dir, "jeffery2d.dat"), "w") as f:
-        f.write(f"# ellipse A = {A}, B = {B}: strain  theta (simulation)  theta (Jeffery)  [rad]\n")
-        for s, t, r in zip(s_e, th_e, ref):
-            f.write(f"{s:.5g} {t:.6g} {r:.6g}\n")
+        f.write(f"# ellipse A = {A}, B = {B}: strain  theta (simulation)  theta (Jeffery)  "
+                "theta (Stokes, same channel)  [rad]\n")
+        for s, t, r, rc in zip(s_e, th_e, ref, ref_c):
+            f.write(f"{s:.5g} {t:.6g} {r:.6g} {rc:.6g}\n")
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     ax1.plot(s_e, -th_e / math.pi, "o", ms=2, label="SDPD, ellipse 2 x 1.5 (general shape)")
-    ax1.plot(s_e, -ref / math.pi, "k-", label="Jeffery (1922)")
+    ax1.plot(s_e, -ref / math.pi, "k:", label="Jeffery (1922), unbounded")
+    ax1.plot(s_e, -ref_c / math.pi, "k-", label="Stokes, same channel")
     ax1.plot(s_d, -th_d / math.pi, "s", ms=2, label="SDPD, disk R = 1.75")
     ax1.plot(s_d, 0.5 * s_d / math.pi, "k:", label="gammadot/2")
     ax1.set_xlabel("strain")
@@ -163,8 +217,9 @@ def full(work, v, runs=None):
     th = np.mod(th_e, math.pi)
     ax2.plot(th / math.pi, w, ".", ms=2, label="SDPD")
     tt = np.linspace(0, math.pi, 200)
-    ax2.plot(tt / math.pi, (A * A * np.sin(tt) ** 2 + B * B * np.cos(tt) ** 2) / (A * A + B * B), "k-",
+    ax2.plot(tt / math.pi, (A * A * np.sin(tt) ** 2 + B * B * np.cos(tt) ** 2) / (A * A + B * B), "k:",
              label="Jeffery")
+    ax2.plot(tt / math.pi, -rate(tt), "k-", label="Stokes, same channel")
     ax2.set_xlabel("theta / pi (mod 1)")
     ax2.set_ylabel("-dtheta/dstrain")
     ax2.legend(fontsize=8)
