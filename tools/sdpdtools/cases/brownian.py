@@ -195,17 +195,24 @@ def check_rotation(v, case, res, ref, limit):
             what=f"<omega^2> (+- {100 * res['w2_se'] / res['w2']:.2g}%), equipartition with the full disk inertia")
 
 
+QUICK_SEEDS = (2468, 11, 22, 33)
+
+
 def quick(work, v):
-    """dx 0.2 for 20 time units (53 000 steps, ~30 s): the disk's velocity variance
-    against equipartition with its full mass, 8 % (about 3 standard errors
-    here; before the no-slip pairs' random force was scaled by sqrt(beta) the
-    disk was 18 % too cold); and its angular velocity variance, 6 % (the
-    published extrapolate surface left it 10 % hot)."""
-    res = analyse(simulate(work, 0.2, 20.0))
-    ref = references(res["total_mass"])
-    v.check(NAME + "-quick", res["v2"], ref["v2"], 8.0,
-            what=f"<V_x^2> (+- {100 * res['v2_se'] / res['v2']:.2g}%), Maxwell-Boltzmann with the full disk mass")
-    check_rotation(v, NAME + "-quick", res, ref, 6.0)
+    """dx 0.2 for 20 time units (53 000 steps, ~30 s each), four seeds: the
+    disk's velocity variance against equipartition with its full mass, 5 %; its
+    angular velocity variance, 6 % (the published extrapolate surface left it
+    10 % hot). The seeds' scatter (about 4 % for one run; the block error of one
+    run, with 2D's long velocity correlations, says 2-3 %) is the error; one
+    seed alone made round-off changes in the pair fail the old single-run check."""
+    runs = [analyse(simulate(os.path.join(work, f"seed{seed}"), 0.2, 20.0, seed=seed)) for seed in QUICK_SEEDS]
+    ref = references(runs[0]["total_mass"])
+    for key, limit, what in (("v2", 5.0, "<V_x^2>, Maxwell-Boltzmann with the full disk mass"),
+                             ("w2", 6.0, "<omega^2>, equipartition with the full disk inertia")):
+        values = np.array([r[key] for r in runs])
+        mean, se = values.mean(), values.std(ddof=1) / math.sqrt(len(values))
+        v.check(NAME + "-quick", mean, ref[key], limit, fmt=".5g",
+                what=f"{what} (mean of {len(values)} seeds +- {100 * se / mean:.2g}%)")
 
 
 def full(work, v, runs=RUNS):
