@@ -18,4 +18,14 @@ if out=$("$top/tools/shear_report" bad 2>&1); then echo "FAIL: accepted bad inpu
 echo "$out" | grep -q "shear_report: error: bad/stress.dat:1: not numbers" || { echo "FAIL: '$out'"; exit 1; }
 if out=$("$top/tools/shear_report" missing 2>&1); then echo "FAIL: accepted a missing folder"; exit 1; fi
 echo "$out" | grep -q "no such file" || { echo "FAIL: '$out'"; exit 1; }
+# replicas: two hand-made sweeps, means 11 and 13, standard errors 1 (scatter of 2)
+mkdir -p rep1 rep2
+printf '# F0 gamma* sigma* eta_r se\n1 2 5 10 0.1\n0.1 20 60 12 0.1\n' > rep1/sweep.dat
+printf '1 2 7 12 0.1\n0.1 20 70 14 0.1\n' > rep2/sweep.dat
+"$top/tools/shear_replicas" --out reps rep1 rep2 > reps.out
+grep -q "^F0 1: sigma\* 6, eta_r 11 +- 1 (2 replicas: 10 12)" reps.out && grep -q "^F0 0.1: sigma\* 65, eta_r 13 +- 1 " reps.out \
+  && test -s reps/replicas.png || { cat reps.out; echo "FAIL: shear_replicas"; exit 1; }
+echo "1 2 x" > bad/sweep.dat
+if out=$("$top/tools/shear_replicas" --out reps rep1 bad 2>&1); then echo "FAIL: replicas accepted bad input"; exit 1; fi
+echo "$out" | grep -q "shear_replicas: error: bad/sweep.dat:1: not numbers" || { echo "FAIL: '$out'"; exit 1; }
 echo "shear tools: OK"

@@ -53,6 +53,31 @@ def read_vector_blocks(path):
     return [(s, np.array(b)) for s, b in out]
 
 
+def read_sweep(path):
+    """The points of a tools/shear_sweep table (sweep.dat): dicts with f0,
+    gamma_star, sigma_star, eta_r, se and, where present, largest (cluster)
+    and big (fraction of solids in clusters of two or more)."""
+    if not os.path.exists(path):
+        raise BadInput(f"{path}: no such file")
+    rows = []
+    for number, line in enumerate(open(path), 1):
+        if line.startswith("#") or not line.strip():
+            continue
+        try:
+            p = [float(w) for w in line.split()]
+        except ValueError:
+            raise BadInput(f"{path}:{number}: not numbers") from None
+        if len(p) < 5:
+            raise BadInput(f"{path}:{number}: {len(p)} columns, a sweep point has at least 5")
+        row = dict(f0=p[0], gamma_star=p[1], sigma_star=p[2], eta_r=p[3], se=p[4])
+        if len(p) >= 8:
+            row.update(largest=p[5], big=p[7])
+        rows.append(row)
+    if not rows:
+        raise BadInput(f"{path}: no sweep points")
+    return rows
+
+
 def block_mean(values, nblock=5):
     """Mean and its standard error from nblock consecutive blocks."""
     values = np.asarray(values, float)
