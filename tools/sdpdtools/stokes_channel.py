@@ -90,11 +90,11 @@ def _influence(targets, panels, Lx, self_index=None):
             # the panel's own midpoint: keep the smooth rest G - G_free here and add
             # the free-space part exactly below
             own = self_index[:, None] == np.arange(npan)[None, :]
-            r2 = dx * dx + dy * dy
-            lnr = 0.5 * np.log(np.where(own, r2, 1.0))
-            gxx = np.where(own, gxx + lnr - dx * dx / np.where(own, r2, 1.0), gxx)
-            gxy = np.where(own, gxy - dx * dy / np.where(own, r2, 1.0), gxy)
-            gyy = np.where(own, gyy + lnr - dy * dy / np.where(own, r2, 1.0), gyy)
+            r2 = np.where(own, dx * dx + dy * dy, 1.0)
+            lnr = 0.5 * np.log(r2)
+            gxx = np.where(own, gxx + lnr - dx * dx / r2, gxx)
+            gxy = np.where(own, gxy - dx * dy / r2, gxy)
+            gyy = np.where(own, gyy + lnr - dy * dy / r2, gyy)
         w = 0.5 * wq * panels.length[None, :]
         M[:, :, 0, 0] += w * gxx
         M[:, :, 0, 1] += w * gxy
@@ -124,7 +124,6 @@ def solve(bodies, H, Lx, vw, eta=1.0, wall_panel=0.1):
     offsets = np.cumsum([0] + [len(p) for p in boundaries])
     npan = offsets[-1]
     targets = np.vstack([p.mid for p in boundaries])
-    owner = np.concatenate([np.full(len(p), i) for i, p in enumerate(boundaries)])
 
     # density unknowns 2 per panel, then U0 (2), then (Ux, Uy, omega) per free body
     free = [i for i, b in enumerate(bodies) if b.get("free")]
@@ -192,25 +191,31 @@ def solve(bodies, H, Lx, vw, eta=1.0, wall_panel=0.1):
     return out, residual
 
 
+def centred_body(H, Lx, vertices, gammadot=1.0, eta=1.0, wall_panel=0.2, **motion):
+    """One body at the centre of the channel, vertices(centre) its polygon;
+    motion: free=True, or omega (held, not translating). Returns solve()'s
+    result for it."""
+    c = (0.5 * Lx, 0.5 * H)
+    res, _ = solve([dict(vertices=vertices(c), centre=c, **motion)], H, Lx, 0.5 * gammadot * H, eta=eta,
+                   wall_panel=wall_panel)
+    return res[0]
+
+
 def disk_rotation(H, Lx, radius, gammadot=1.0, npanels=160, wall_panel=None):
     """Angular velocity of a free disk at the centre of the channel (unbounded:
     -gammadot / 2)."""
-    body = dict(vertices=circle((0.5 * Lx, 0.5 * H), radius, npanels), centre=(0.5 * Lx, 0.5 * H), free=True)
-    res, _ = solve([body], H, Lx, 0.5 * gammadot * H, wall_panel=wall_panel or min(0.2, radius / 5))
-    return res[0]["omega"]
+    return centred_body(H, Lx, lambda c: circle(c, radius, npanels), gammadot,
+                        wall_panel=wall_panel or min(0.2, radius / 5), free=True)["omega"]
 
 
 def disk_torque(H, Lx, radius, omega, eta=1.0, gammadot=1.0, npanels=160, wall_panel=None):
     """Torque on a disk held at the centre turning at omega (unbounded:
     4 pi eta a^2 (-gammadot/2 - omega))."""
-    body = dict(vertices=circle((0.5 * Lx, 0.5 * H), radius, npanels), centre=(0.5 * Lx, 0.5 * H), omega=omega)
-    res, _ = solve([body], H, Lx, 0.5 * gammadot * H, eta=eta, wall_panel=wall_panel or min(0.2, radius / 5))
-    return res[0]["torque"]
+    return centred_body(H, Lx, lambda c: circle(c, radius, npanels), gammadot, eta,
+                        wall_panel or min(0.2, radius / 5), omega=omega)["torque"]
 
 
 def ellipse_rotation(H, Lx, a, b, angle, gammadot=1.0, npanels=200, wall_panel=None):
     """Angular velocity of a free ellipse at the centre, its a axis at angle."""
-    c = (0.5 * Lx, 0.5 * H)
-    body = dict(vertices=ellipse(c, a, b, angle, npanels), centre=c, free=True)
-    res, _ = solve([body], H, Lx, 0.5 * gammadot * H, wall_panel=wall_panel or min(0.2, b / 5))
-    return res[0]["omega"]
+    return centred_body(H, Lx, lambda c: ellipse(c, a, b, angle, npanels), gammadot,
+                        wall_panel=wall_panel or min(0.2, b / 5), free=True)["omega"]
