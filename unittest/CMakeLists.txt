@@ -211,6 +211,11 @@ add_test(NAME tools:stokes_channel
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stokes_channel.py ${SDPD_DIR}/tools)
 set_tests_properties(tools:stokes_channel PROPERTIES PASS_REGULAR_EXPRESSION "stokes_channel: OK")
 
+# ---- form B's viscosity on a sheared lattice (the reference of channel's wall-stress check)
+add_test(NAME tools:lattice_viscosity
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lattice_viscosity.py ${SDPD_DIR}/tools)
+set_tests_properties(tools:lattice_viscosity PROPERTIES PASS_REGULAR_EXPRESSION "lattice_viscosity: OK")
+
 # ---- centre atoms (build_suspension --centers): no effect on the dynamics, on the body centres
 add_test(NAME fix:centers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_centers.sh ${SDPD_DIR} $<TARGET_FILE:lmp> ${INPUTS}

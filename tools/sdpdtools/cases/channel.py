@@ -1,13 +1,21 @@
 """Couette and Poiseuille flow between no-slip walls (2D and 3D): L2 error of the
-steady velocity profile against the analytic one, limit 1 %.
+steady velocity profile against the analytic one, limit 1 %; and the Couette wall
+stress against the viscosity of the viscous form on the sheared lattice.
 
-Checked with viscous form A and beta_max = 10. Printed for information:
-- form B: at T = 0 the fluid moves in ordered layers that slide past each other;
-  the fourth moments that form B uses, averaged over the sliding, are 1.7 % below
-  isotropic (2D, h = 1.5 dx), so B's shear viscosity is 1.7 % low at every
-  resolution (a Couette wall stress 1.7 % low, a Poiseuille profile ~2 % high).
-  A disordered (thermal) fluid does not have this; form A (second moments) never.
-- beta_max = 1.5 (the default cap of Morris et al.): a slip of ~0.2 dx per wall.
+Profiles are checked with viscous form A and beta_max = 10. Printed for
+information: form B (its profiles, see below) and beta_max = 1.5 (the default
+cap of Morris et al.: a slip of ~0.2 dx per wall).
+
+Wall stress. At T = 0 the fluid particles keep their starting lattice (hexagonal
+in 2D, bcc in 3D), sheared affinely by the flow. Form A's viscosity is within 0.1 %
+of eta on any lattice; form B's follows from the lattice's fourth moments and changes with
+the strain, periodically (sdpdtools.lattice_viscosity: hex, h = 1.5 dx, 0.999 at
+rest, 0.964 at strain 0.58, 0.983 on average; form A 0.999-0.9994). The Couette
+wall force over eta (2 vw/H) Lx is checked against it over one period of the
+shear, after the start-up (strain 0.1): within 0.05 % (A) and 0.1 % (B)
+(measured 0.008 % and 0.03 %; the deficit itself is 1.7 %). This is why
+free solids in sheared T = 0 fluid with form B turn a few per cent slowly
+(torque2d's free_disk.txt, jeffery2d).
 """
 import os
 import numpy as np
@@ -15,11 +23,14 @@ import numpy as np
 from ..lammps import TOP, run
 from ..report import results_dir, save_png
 from ..chunks import last_block
+from .. import lattice_viscosity
 
 NAME = "channel"
 SUMMARY = "Couette and Poiseuille flow between no-slip walls, 2D/3D: L2 profile error < 1 %"
 SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.channel")
 H, VMAX = 1.0, 0.1
+GAMMADOT = 2 * VMAX / H          # Couette
+LATTICE = {2: ("hex", 1.5), 3: ("bcc", 1.33)}   # in.channel's fluid lattice, h/dx
 
 
 def analytic(flow, y):
@@ -44,9 +55,34 @@ def one(work, v, case, flow, dim, n, limit, form="A", beta_max=10.0, tend=1.5):
     return y, vx, ref
 
 
+def wall_stress(work, v, case, dim, n, form):
+    """Couette over one period of the shear: the wall force over its value for
+    viscosity eta, against the form's viscosity on the lattice at the same strain"""
+    lattice, hdx = LATTICE[dim]
+    period = lattice_viscosity.PERIOD[lattice]
+    wd = os.path.join(work, f"wall{dim}d_n{n}_{form}")
+    run(SCRIPT, wd, dict(flow="couette", dim=dim, n=n, tend=period / GAMMADOT, beta_max=10, viscous=form))
+    rows = np.loadtxt(os.path.join(wd, "wall.dat"))
+    # window ends at steps rows[:, 0], the last at the end of the run (strain = period)
+    strain = period * (rows[:, 0] - 0.5 * (rows[1, 0] - rows[0, 0])) / rows[-1, 0]
+    keep = strain > 0.1
+    measured = rows[keep, 2]
+    column = 0 if form == "A" else 1
+    expected = np.array([lattice_viscosity.viscosities(lattice, hdx, s)[column] for s in strain[keep]])
+    limit = 0.05 if form == "A" else 0.1
+    v.check(case, float(measured.mean()), float(expected.mean()), limit,
+            what=f"couette {dim}D {n} rows form {form}: wall stress / (eta gammadot), mean over strain "
+                 f"0.1-{period:.3g} ({lattice} lattice, h {hdx:g} dx)", fmt=".5f")
+    print(f"{case} couette {dim}D form {form}: largest deviation from the lattice prediction over the "
+          f"period {100 * np.max(np.abs(measured - expected)):.2f} % (information)", flush=True)
+    return strain[keep], measured, expected
+
+
 def quick(work, v):
     for flow in ("couette", "poiseuille"):
         one(work, v, NAME + "-quick", flow, 2, 20, 1.5)
+    for form in ("A", "B"):
+        wall_stress(work, v, NAME + "-quick", 2, 20, form)
 
 
 def full(work, v):
@@ -73,3 +109,15 @@ def full(work, v):
             k += 1
     axes[0].set_ylabel("y")
     save_png(fig, os.path.join(results_dir(NAME), "channel.png"))
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for dim, n, form, mark in ((2, 40, "A", "o"), (2, 40, "B", "s"), (3, 16, "B", "^")):
+        strain, measured, expected = wall_stress(work, v, NAME, dim, n, form)
+        ax.plot(strain, measured, mark, ms=3, mfc="none", label=f"{dim}D form {form}, LAMMPS")
+        ax.plot(strain, expected, "k-", lw=0.8)
+    ax.plot([], [], "k-", lw=0.8, label="lattice sums (sdpdtools.lattice_viscosity)")
+    ax.set_xlabel("strain")
+    ax.set_ylabel("Couette wall stress / (eta gammadot)")
+    ax.set_title("viscosity on the sheared lattice at T = 0 (2D hex, 3D bcc)")
+    ax.legend(fontsize=7)
+    save_png(fig, os.path.join(results_dir(NAME), "wall_stress.png"))
