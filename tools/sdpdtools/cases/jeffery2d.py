@@ -13,7 +13,8 @@ above r_c = 0.9) given as a general shape (tools/build_suspension --ellipse:
 per-particle nearest surface points and normals; full-ellipse mass and inertia by
 fix rigid's infile), centred in Couette flow between walls 24 apart (6 A from the
 centre), gammadot = 0.10575, eta = 8.46, c = 50, dx = 0.2, Re = gammadot A^2/nu
-= 0.05; 7 strain units (a little more than T/2). A disk (A = B = 1.75) in the same
+= 0.05; 7 strain units (a little more than T/2); the full case at dx = 0.15,
+h = 2 dx (below). A disk (A = B = 1.75) in the same
 box measures what the walls and the resolution do to a rotation rate (unbounded:
 exactly gammadot/2); its factor is printed, not applied.
 
@@ -30,10 +31,13 @@ rotating solids, see torque2d). Session 8, with extrapolate rigid (the default),
 against the confined reference: p/q 1.8139 (+0.24 %, PASS), (p + q)/gammadot
 0.9393 (-5.2 %, FAIL), half turn 6.977 (+5.3 %, FAIL); the disk at 0.4880
 (-1.4 % against its confined 0.4951). The shape of the orbit is right, its speed
-5 % slow. The disk's deficit is studied in
-examples/validation/torque2d/results/free_disk.txt: 2-3 % slow once the fluid is
-sheared past strain 0.5, not inertia, not the walls, shrinking with dx and with
-nu / (c dx); not resolved.
+5 % slow. Session 9 found the two causes (examples/validation/torque2d/results/
+free_disk.txt): form B's viscosity on the sheared T = 0 fluid lattice, which is
+anisotropic by about 2 % at h = 1.5 dx (0.7 % at 2 dx; doc/pair_sdpd_quintic.rst,
+sdpdtools.lattice_viscosity), and resolution. In the 12 x 12 box (Stokes p + q
+0.9624) p + q is -7.2 % at dx 0.2, h 1.5 dx; -5.3 % at dx 0.15, h 1.5 dx; -3.6 %
+at dx 0.15, h 2 dx. The full case therefore runs at dx 0.15, h = 2 dx (r_c 0.9
+as before; about 70 min on one core); the quick one stays at dx 0.2, h 1.5 dx.
 """
 import math
 import os
@@ -51,16 +55,20 @@ SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.jeffery2d")
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 GAMMADOT = 0.10575
 A, B = 2.0, 1.5
+# the full case's resolution: h = 2 dx rather than 1.5 dx (form B's viscosity on
+# the sheared fluid lattice, see the docstring), r_c = 0.9 as at dx = 0.2
+DX_FULL, HDX_FULL = 0.15, 2.0
 
 
-def simulate(work, name, a, b, nstrain, L=24.0, dx=0.2, gammadot=GAMMADOT):
+def simulate(work, name, a, b, nstrain, L=24.0, dx=0.2, gammadot=GAMMADOT, hdx=1.5):
     wd = os.path.join(work, name)
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.ell")
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(L), str(L), "--dx", str(dx),
-                    "--rc", str(4.5 * dx), "--walls", "--at", str(L / 2), str(L / 2),
+                    "--rc", str(3.0 * hdx * dx), "--walls", "--at", str(L / 2), str(L / 2),
                     "--ellipse", str(a), str(b), "0", "-o", data], check=True, capture_output=True)
-    run(SCRIPT, wd, dict(data=data, tip=tip_atom(data), L=L, dx=dx, gammadot=gammadot, nstrain=nstrain))
+    run(SCRIPT, wd, dict(data=data, tip=tip_atom(data), L=L, dx=dx, gammadot=gammadot, nstrain=nstrain,
+                         hdx=hdx))
     return read_orientation(os.path.join(wd, "orientation.dat"))
 
 
@@ -172,8 +180,8 @@ def full(work, v, runs=None):
         s_e, th_e = read_orientation(runs["ellipse"])
         s_d, th_d = read_orientation(runs["disk"])
     else:
-        s_e, th_e = simulate(work, "ellipse", A, B, 7.0)
-        s_d, th_d = simulate(work, "disk", 1.75, 1.75, 2.0)
+        s_e, th_e = simulate(work, "ellipse", A, B, 7.0, dx=DX_FULL, hdx=HDX_FULL)
+        s_d, th_d = simulate(work, "disk", 1.75, 1.75, 2.0, dx=DX_FULL, hdx=HDX_FULL)
     keep = s_d > 0.3
     disk_rate = -np.polyfit(s_d[keep], th_d[keep], 1)[0]
     disk_ref = -stokes_channel.disk_rotation(24.0, 24.0, 1.75)
