@@ -21,8 +21,14 @@ but T(0) drifts from -5.56 to -5.20 (-7.6 %) as the disturbance reaches the
 walls and the shear disorders the fluid lattice; a free disk in the same box
 turns at 0.489 gammadot (see jeffery2d). The checks use tend 4. Session 8: the
 drift is neither the walls (confined Stokes: a free disk turns at 0.4977 gammadot
-in this box) nor inertia nor resolution; it follows the fluid's lattice, see
-results/free_disk.txt.
+in this box) nor inertia; it follows the fluid's lattice, see
+results/free_disk.txt. Session 9: the lattice acts through form B's viscosity,
+which on the sheared T = 0 fluid lattice is anisotropic and strain-periodic
+(1-3 % below eta for shear along the lattice at h = 1.5 dx; the Couette wall
+stress of this channel without the disk follows it to 0.1 %, see
+doc/pair_sdpd_quintic.rst); the slope and T(0) deficits are of that size. A
+held disk at the confined free rate (10 x 10) feels a torque that follows the
+Couette wall stress's dips with period 1 in strain.
 """
 import math
 import os
