@@ -36,7 +36,9 @@ x_rel = 2.83 a (-2.1 %, PASS; was 2.51) and keeps within 0.156 a of Stokes'
 path (was 0.356), but reaches the crossing at strain 8.43 instead of 7.18
 (+17.5 %; was +7.9 %): closer in shape, slower along the orbit (free disks
 also turn 2-3 % slowly in sheared fluid, see
-examples/validation/torque2d/results/free_disk.txt). The open trajectory
+examples/validation/torque2d/results/free_disk.txt; session 9 traced that to
+form B's anisotropic viscosity on the sheared T = 0 fluid lattice and to
+resolution, both smaller at h = 2 dx and finer dx; not rerun here). The open trajectory
 ends at y_rel = 1.03 a (+20 %, was +9.7 %), 0.262 a from Stokes'. dx = 0.1 (12 x
 12 box): x_rel 2.55 a (-11.7 %), strain 7.46 (+3.9 %), path 0.322 a: the
 finer run does not confirm the dx = 0.2 improvement - the 12-wide box (vs 20)
