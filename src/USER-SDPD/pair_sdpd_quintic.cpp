@@ -12,6 +12,7 @@
 
 #include "sdpd_boundary.h"
 #include "sdpd_eos.h"
+#include "sdpd_isotropy.h"
 #include "sdpd_kernel.h"
 #include "sdpd_kernel_batch.h"
 #include "sdpd_pair_force.h"
@@ -38,6 +39,8 @@ using SDPD::QuinticKernel;
 
 namespace {
 enum { COMM_DENSITY, COMM_FORCE };
+// the cap of the isotropy weight's anisotropy |(alpha, beta)| (sdpd_isotropy.h)
+constexpr double ISOTROPY_CAP = 0.5;
 
 const char cite_sdpd_quintic[] =
     "pair_style sdpd/quintic command: doi:10.1063/1.3676244\n\n"
@@ -66,10 +69,11 @@ const char cite_sdpd_quintic[] =
 PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
     Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
     check_every(100), beta_max(1.5), bb(0), extrapolation(SDPD::EXTRAPOLATE_RIGID),
-    uniform_kernel(false), solids(nullptr), solid(nullptr), bdata(nullptr),
+    uniform_kernel(false), isotropic(0), solids(nullptr), solid(nullptr), bdata(nullptr),
     rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
     nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
-    invd2(nullptr), fcheck(nullptr), comm_mode(COMM_DENSITY), dt_warned(0)
+    invd2(nullptr), fcheck(nullptr), moments(nullptr), isocoef(nullptr),
+    comm_mode(COMM_DENSITY), dt_warned(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sdpd_quintic);
   restartinfo = 1;
@@ -88,6 +92,8 @@ PairSDPDQuintic::~PairSDPDQuintic()
   memory->destroy(pterm);
   memory->destroy(invd2);
   memory->destroy(fcheck);
+  memory->destroy(moments);
+  memory->destroy(isocoef);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -111,22 +117,25 @@ void PairSDPDQuintic::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_peratom();
-  compute_density();
-  update_eos_terms(atom->nlocal + atom->nghost);
-
-  const bool thermal = temperature > 0.0;
   if (solids) {
     int dim;
     solid = (int *) solids->extract("solid", dim);
     bdata = (double **) solids->extract("boundary", dim);
   }
+  compute_density();
+  update_eos_terms(atom->nlocal + atom->nghost);
+
+  const bool thermal = temperature > 0.0;
   // clang-format off
-  if (viscous_form == VISCOUS_B) {
-    if (solids) { if (thermal) compute_forces<VISCOUS_B, 1, 1>(); else compute_forces<VISCOUS_B, 0, 1>(); }
-    else        { if (thermal) compute_forces<VISCOUS_B, 1, 0>(); else compute_forces<VISCOUS_B, 0, 0>(); }
+  if (viscous_form == VISCOUS_B && isotropic) {
+    if (solids) { if (thermal) compute_forces<VISCOUS_B, 1, 1, 1>(); else compute_forces<VISCOUS_B, 0, 1, 1>(); }
+    else        { if (thermal) compute_forces<VISCOUS_B, 1, 0, 1>(); else compute_forces<VISCOUS_B, 0, 0, 1>(); }
+  } else if (viscous_form == VISCOUS_B) {
+    if (solids) { if (thermal) compute_forces<VISCOUS_B, 1, 1, 0>(); else compute_forces<VISCOUS_B, 0, 1, 0>(); }
+    else        { if (thermal) compute_forces<VISCOUS_B, 1, 0, 0>(); else compute_forces<VISCOUS_B, 0, 0, 0>(); }
   } else {
-    if (solids) { if (thermal) compute_forces<VISCOUS_A, 1, 1>(); else compute_forces<VISCOUS_A, 0, 1>(); }
-    else        { if (thermal) compute_forces<VISCOUS_A, 1, 0>(); else compute_forces<VISCOUS_A, 0, 0>(); }
+    if (solids) { if (thermal) compute_forces<VISCOUS_A, 1, 1, 0>(); else compute_forces<VISCOUS_A, 0, 1, 0>(); }
+    else        { if (thermal) compute_forces<VISCOUS_A, 1, 0, 0>(); else compute_forces<VISCOUS_A, 0, 0, 0>(); }
   }
   // clang-format on
 
@@ -149,6 +158,9 @@ void PairSDPDQuintic::compute_density()
 
   const int nzero = newton_pair ? nall : nlocal;
   for (int i = 0; i < nzero; i++) numdens[i] = 0.0;
+  if (isotropic)
+    for (int i = 0; i < nzero; i++)
+      for (int k = 0; k < SDPD::MOM_N; k++) moments[i][k] = 0.0;
 
   const int inum = list->inum;
   const int *const ilist = list->ilist;
@@ -232,12 +244,41 @@ void PairSDPDQuintic::compute_density()
       }
     }
     numdens[i] += di;
+    if (isotropic) add_pair_moments(i, pair_first[ii], npair);
   }
   pair_first[inum] = npair;
 
   comm_mode = COMM_DENSITY;
-  if (newton_pair) comm->reverse_comm(this, 1);
-  comm->forward_comm(this, 1);
+  if (newton_pair) comm->reverse_comm(this, isotropic ? 1 + SDPD::MOM_N : 1);
+  if (isotropic) update_isotropy_coefficients();
+  comm->forward_comm(this, isotropic ? 1 + SDPD::ISO_NCOEF : 1);
+}
+
+/* ----------------------------------------------------------------------
+   isotropic: the neighbour moments of the pairs [first, last) of i (both
+   atoms of each pair; pairs of two boundary particles carry no viscous force
+   and are left out)
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::add_pair_moments(int i, int first, int last)
+{
+  const double *const *const x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for (int n = first; n < last; n++) {
+    const int j = pair_j[n];
+    if (solids && solid[i] >= 0 && solid[j] >= 0) continue;
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+    const double rsq = 1.0 / (pair_inv_r[n] * pair_inv_r[n]);
+    SDPD::add_moments(dx, dy, pair_F[n], rsq, moments[i]);
+    if (newton_pair || j < nlocal) SDPD::add_moments(dx, dy, pair_F[n], rsq, moments[j]);
+  }
+}
+
+void PairSDPDQuintic::update_isotropy_coefficients()
+{
+  for (int i = 0; i < atom->nlocal; i++)
+    SDPD::isotropy_coefficients(moments[i], ISOTROPY_CAP, isocoef[i]);
 }
 
 void PairSDPDQuintic::same_position_error(int i, int j)
@@ -273,7 +314,7 @@ void PairSDPDQuintic::update_eos_terms(int nall)
    SOLIDS = boundary particles of fix rigid/noslip-boundary present
 ------------------------------------------------------------------------- */
 
-template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_forces()
+template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::compute_forces()
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -330,7 +371,7 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
       if (SOLIDS && solid[i] >= 0 && solid[j] >= 0 && (!bb_pairs || solid[i] == solid[j])) continue;
 
       const double Fij = pF[first + jj], inv_r = pir[first + jj];
-      const double sF = (idi + invd2[j]) * Fij;
+      double sF = (idi + invd2[j]) * Fij;
       double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
       double pt_i = pti, pt_j = pterm[j];
       double noise_scale = 1.0;
@@ -351,6 +392,12 @@ template <int FORM, int THERMAL, int SOLIDS> void PairSDPDQuintic::compute_force
         const double pf = pressure[fl];
         pt_i = pf * idi;
         pt_j = pf * invd2[j];
+        if (ISO) sF *= SDPD::isotropy_weight(isocoef[fl], dx, dy, inv_r * inv_r);
+      } else if (ISO && (!SOLIDS || solid[i] < 0)) {
+        // fluid pair: the mean of the two particles' coefficients
+        double c[SDPD::ISO_NCOEF];
+        for (int k = 0; k < SDPD::ISO_NCOEF; k++) c[k] = 0.5 * (isocoef[i][k] + isocoef[j][k]);
+        sF *= SDPD::isotropy_weight(c, dx, dy, inv_r * inv_r);
       }
 
       // central part, multiplies (dx,dy,dz)
@@ -503,7 +550,7 @@ void PairSDPDQuintic::allocate()
 
 void PairSDPDQuintic::grow_peratom()
 {
-  if (atom->nmax <= nmax) return;
+  if (atom->nmax <= nmax && (!isotropic || moments)) return;
   nmax = atom->nmax;
   memory->destroy(numdens);
   memory->destroy(massdens);
@@ -511,12 +558,18 @@ void PairSDPDQuintic::grow_peratom()
   memory->destroy(pterm);
   memory->destroy(invd2);
   memory->destroy(fcheck);
+  memory->destroy(moments);
+  memory->destroy(isocoef);
   memory->create(numdens, nmax, "pair:numdens");
   memory->create(massdens, nmax, "pair:massdens");
   memory->create(pressure, nmax, "pair:pressure");
   memory->create(pterm, nmax, "pair:pterm");
   memory->create(invd2, nmax, "pair:invd2");
   memory->create(fcheck, nmax, 3, "pair:fcheck");
+  if (isotropic) {
+    memory->create(moments, nmax, SDPD::MOM_N, "pair:moments");
+    memory->create(isocoef, nmax, SDPD::ISO_NCOEF, "pair:isocoef");
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -542,6 +595,7 @@ void PairSDPDQuintic::settings(int narg, char **arg)
   beta_max = 1.5;
   bb = 0;
   extrapolation = SDPD::EXTRAPOLATE_RIGID;
+  isotropic = 0;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -567,6 +621,8 @@ void PairSDPDQuintic::settings(int narg, char **arg)
                    arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "bb") == 0) {
       bb = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "isotropic") == 0) {
+      isotropic = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "check_every") == 0) {
       check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (check_every < 0)
@@ -630,6 +686,13 @@ void PairSDPDQuintic::init_style()
   if (!atom->rmass_flag && !atom->mass_setflag)
     error->all(FLERR, "Pair style sdpd/quintic: all atom masses must be set");
   if (update->dt <= 0.0) error->all(FLERR, "Pair style sdpd/quintic: timestep must be > 0");
+  if (isotropic && viscous_form != VISCOUS_B)
+    error->all(FLERR, "Pair style sdpd/quintic: isotropic yes needs viscous B (form A's "
+               "viscosity is isotropic already)");
+  if (isotropic && domain->dimension != 2)
+    error->all(FLERR, "Pair style sdpd/quintic: isotropic yes is implemented for 2d only");
+  comm_forward = isotropic ? 1 + SDPD::ISO_NCOEF : 1;
+  comm_reverse = isotropic ? 1 + SDPD::MOM_N : 3;
 
   neighbor->add_request(this);
 
@@ -737,6 +800,7 @@ void PairSDPDQuintic::write_restart_settings(FILE *fp)
   fwrite(&bb, sizeof(int), 1, fp);
   fwrite(&mix_flag, sizeof(int), 1, fp);
   fwrite(&extrapolation, sizeof(int), 1, fp);
+  fwrite(&isotropic, sizeof(int), 1, fp);
 }
 
 void PairSDPDQuintic::read_restart_settings(FILE *fp)
@@ -752,6 +816,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &bb, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &extrapolation, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &isotropic, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&temperature, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&viscosity, 1, MPI_DOUBLE, 0, world);
@@ -763,6 +828,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
   MPI_Bcast(&bb, 1, MPI_INT, 0, world);
   MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&extrapolation, 1, MPI_INT, 0, world);
+  MPI_Bcast(&isotropic, 1, MPI_INT, 0, world);
 }
 
 void PairSDPDQuintic::write_data(FILE *fp)
@@ -782,20 +848,34 @@ void PairSDPDQuintic::write_data_all(FILE *fp)
 
 int PairSDPDQuintic::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
-  for (int i = 0; i < n; i++) buf[i] = numdens[list[i]];
-  return n;
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    buf[m++] = numdens[list[i]];
+    if (isotropic)
+      for (int k = 0; k < SDPD::ISO_NCOEF; k++) buf[m++] = isocoef[list[i]][k];
+  }
+  return m;
 }
 
 void PairSDPDQuintic::unpack_forward_comm(int n, int first, double *buf)
 {
-  for (int i = 0; i < n; i++) numdens[first + i] = buf[i];
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    numdens[i] = buf[m++];
+    if (isotropic)
+      for (int k = 0; k < SDPD::ISO_NCOEF; k++) isocoef[i][k] = buf[m++];
+  }
 }
 
 int PairSDPDQuintic::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   if (comm_mode == COMM_DENSITY) {
-    for (int i = first; i < first + n; i++) buf[m++] = numdens[i];
+    for (int i = first; i < first + n; i++) {
+      buf[m++] = numdens[i];
+      if (isotropic)
+        for (int k = 0; k < SDPD::MOM_N; k++) buf[m++] = moments[i][k];
+    }
   } else {
     for (int i = first; i < first + n; i++) {
       buf[m++] = fcheck[i][0];
@@ -810,7 +890,11 @@ void PairSDPDQuintic::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
   if (comm_mode == COMM_DENSITY) {
-    for (int i = 0; i < n; i++) numdens[list[i]] += buf[m++];
+    for (int i = 0; i < n; i++) {
+      numdens[list[i]] += buf[m++];
+      if (isotropic)
+        for (int k = 0; k < SDPD::MOM_N; k++) moments[list[i]][k] += buf[m++];
+    }
   } else {
     for (int i = 0; i < n; i++) {
       fcheck[list[i]][0] += buf[m++];

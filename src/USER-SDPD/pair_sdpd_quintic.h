@@ -67,6 +67,7 @@ class PairSDPDQuintic : public Pair {
   int bb;                // boundary particles of different solids interact (BB model)
   int extrapolation;     // SDPD::Extrapolation of the no-slip velocity (rigid or surface)
   bool uniform_kernel;   // one cutoff for all type pairs (set in setup()): batch kernel
+  int isotropic;         // form B with the isotropy weight (2D, sdpd_isotropy.h)
 
   // solids of fix rigid/noslip-boundary (none: plain fluid)
   class Fix *solids;
@@ -89,6 +90,8 @@ class PairSDPDQuintic : public Pair {
   double *pterm;       // p_i / d_i^2
   double *invd2;       // 1 / d_i^2
   double **fcheck;     // pair forces gathered for the acceleration check
+  double **moments;    // isotropic: neighbour moments (sdpd_isotropy.h), owned and ghost
+  double **isocoef;    // isotropic: weight coefficients, owned and ghost atoms
 
   // the pairs inside the cutoff, found by the density pass and reused by the
   // force pass at the same positions (no second sqrt, division, kernel or
@@ -115,8 +118,10 @@ class PairSDPDQuintic : public Pair {
   void grow_peratom();
   void compute_density();
   [[noreturn]] void same_position_error(int i, int j);
+  void add_pair_moments(int i, int first, int last);
+  void update_isotropy_coefficients();
   void update_eos_terms(int nall);
-  template <int FORM, int THERMAL, int SOLIDS> void compute_forces();
+  template <int FORM, int THERMAL, int SOLIDS, int ISO> void compute_forces();
   void check_acceleration();
   double thermal_energy() const;
   const SDPD::QuinticKernel *kernel_row(int itype) const;    // kernels of (itype, *)

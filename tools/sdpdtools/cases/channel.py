@@ -13,7 +13,9 @@ the strain, periodically (sdpdtools.lattice_viscosity: hex, h = 1.5 dx, 0.999 at
 rest, 0.964 at strain 0.58, 0.983 on average; form A 0.999-0.9994). The Couette
 wall force over eta (2 vw/H) Lx is checked against it over one period of the
 shear, after the start-up (strain 0.1): within 0.05 % (A) and 0.1 % (B)
-(measured 0.008 % and 0.03 %; the deficit itself is 1.7 %). This is why
+(measured 0.008 % and 0.03 %; the deficit itself is 1.7 %). Form B with the
+pair's isotropy weight (isotropic yes, 2D) against form A's lattice viscosity:
+mean 0.1 %, at every strain 0.2 %. This is why
 free solids in sheared T = 0 fluid with form B turn a few per cent slowly
 (torque2d's free_disk.txt, jeffery2d).
 """
@@ -55,26 +57,35 @@ def one(work, v, case, flow, dim, n, limit, form="A", beta_max=10.0, tend=1.5):
     return y, vx, ref
 
 
-def wall_stress(work, v, case, dim, n, form):
+def wall_stress(work, v, case, dim, n, form, isotropic=False):
     """Couette over one period of the shear: the wall force over its value for
-    viscosity eta, against the form's viscosity on the lattice at the same strain"""
+    viscosity eta, against the form's viscosity on the lattice at the same strain
+    (form B with the isotropy weight: form A's, the isotropic part)"""
     lattice, hdx = LATTICE[dim]
     period = lattice_viscosity.PERIOD[lattice]
-    wd = os.path.join(work, f"wall{dim}d_n{n}_{form}")
-    run(SCRIPT, wd, dict(flow="couette", dim=dim, n=n, tend=period / GAMMADOT, beta_max=10, viscous=form))
+    label = form + (" isotropic" if isotropic else "")
+    wd = os.path.join(work, f"wall{dim}d_n{n}_{form}{'_iso' if isotropic else ''}")
+    run(SCRIPT, wd, dict(flow="couette", dim=dim, n=n, tend=period / GAMMADOT, beta_max=10, viscous=form,
+                         isotropic="yes" if isotropic else "no"))
     rows = np.loadtxt(os.path.join(wd, "wall.dat"))
     # window ends at steps rows[:, 0], the last at the end of the run (strain = period)
     strain = period * (rows[:, 0] - 0.5 * (rows[1, 0] - rows[0, 0])) / rows[-1, 0]
     keep = strain > 0.1
     measured = rows[keep, 2]
-    column = 0 if form == "A" else 1
+    column = 1 if form == "B" and not isotropic else 0
     expected = np.array([lattice_viscosity.viscosities(lattice, hdx, s)[column] for s in strain[keep]])
-    limit = 0.05 if form == "A" else 0.1
+    limit = 0.1 if form == "B" else 0.05
     v.check(case, float(measured.mean()), float(expected.mean()), limit,
-            what=f"couette {dim}D {n} rows form {form}: wall stress / (eta gammadot), mean over strain "
+            what=f"couette {dim}D {n} rows form {label}: wall stress / (eta gammadot), mean over strain "
                  f"0.1-{period:.3g} ({lattice} lattice, h {hdx:g} dx)", fmt=".5f")
-    print(f"{case} couette {dim}D form {form}: largest deviation from the lattice prediction over the "
-          f"period {100 * np.max(np.abs(measured - expected)):.2f} % (information)", flush=True)
+    deviation = np.max(np.abs(measured - expected))
+    if isotropic:
+        v.check(case, 100 * deviation, 0.0, 0.2, error_pct=100 * deviation, fmt=".3f",
+                what=f"couette {dim}D form {label}: largest deviation from form A's lattice viscosity "
+                     "over the period (%)")
+    else:
+        print(f"{case} couette {dim}D form {label}: largest deviation from the lattice prediction over "
+              f"the period {100 * deviation:.2f} % (information)", flush=True)
     return strain[keep], measured, expected
 
 
@@ -83,6 +94,7 @@ def quick(work, v):
         one(work, v, NAME + "-quick", flow, 2, 20, 1.5)
     for form in ("A", "B"):
         wall_stress(work, v, NAME + "-quick", 2, 20, form)
+    wall_stress(work, v, NAME + "-quick", 2, 20, "B", isotropic=True)
 
 
 def full(work, v):
@@ -111,9 +123,11 @@ def full(work, v):
     save_png(fig, os.path.join(results_dir(NAME), "channel.png"))
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for dim, n, form, mark in ((2, 40, "A", "o"), (2, 40, "B", "s"), (3, 16, "B", "^")):
-        strain, measured, expected = wall_stress(work, v, NAME, dim, n, form)
-        ax.plot(strain, measured, mark, ms=3, mfc="none", label=f"{dim}D form {form}, LAMMPS")
+    for dim, n, form, iso, mark in ((2, 40, "A", False, "o"), (2, 40, "B", False, "s"),
+                                    (2, 40, "B", True, "x"), (3, 16, "B", False, "^")):
+        strain, measured, expected = wall_stress(work, v, NAME, dim, n, form, isotropic=iso)
+        ax.plot(strain, measured, mark, ms=3, mfc="none",
+                label=f"{dim}D form {form}{' isotropic' if iso else ''}, LAMMPS")
         ax.plot(strain, expected, "k-", lw=0.8)
     ax.plot([], [], "k-", lw=0.8, label="lattice sums (sdpdtools.lattice_viscosity)")
     ax.set_xlabel("strain")

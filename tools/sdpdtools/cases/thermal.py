@@ -37,10 +37,13 @@ def block_error(path):
     return b.std(ddof=1) / np.sqrt(len(b)) / b.mean() * 100
 
 
-def one(dim, work, v, case, nrun, neq, limit_v2, limit_kurt, limit_rho, viscous="B"):
+def one(dim, work, v, case, nrun, neq, limit_v2, limit_kurt, limit_rho, viscous="B", isotropic=False):
     s = SETUPS[dim]
-    wd = os.path.join(work, f"{dim}d{viscous}")
-    run(SCRIPT, wd, dict(dim=dim, nrun=nrun, neq=neq, viscous=viscous, **s))
+    wd = os.path.join(work, f"{dim}d{viscous}{'_iso' if isotropic else ''}")
+    run(SCRIPT, wd, dict(dim=dim, nrun=nrun, neq=neq, viscous=viscous, isotropic="yes" if isotropic else "no",
+                         **s))
+    if isotropic:
+        viscous += " isotropic"
     avg = read_fix_ave_time(os.path.join(wd, "averages.dat"))[-1]
     v2, vx2, vx4, rho = avg[1], avg[2], avg[3], avg[4]
     mass = s["dx"] ** dim
@@ -56,6 +59,9 @@ def quick(work, v):
     for dim in (2, 3):
         one(dim, work, v, NAME + "-quick", nrun=2000, neq=1000, limit_v2=4.0, limit_kurt=4.0,
             limit_rho=0.5)
+    # form B with the isotropy weight (2D): the same noise weight keeps equipartition
+    one(2, work, v, NAME + "-quick", nrun=2000, neq=1000, limit_v2=4.0, limit_kurt=4.0,
+        limit_rho=0.5, isotropic=True)
 
 
 def full(work, v):
