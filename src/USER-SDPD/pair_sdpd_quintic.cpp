@@ -265,14 +265,19 @@ void PairSDPDQuintic::add_pair_moments(int i, int first, int last)
   const double *const *const x = atom->x;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
+  const bool i_solid = solids && solid[i] >= 0;
+  double mi[SDPD::MOM_N] = {0.0, 0.0, 0.0, 0.0, 0.0};
   for (int n = first; n < last; n++) {
     const int j = pair_j[n];
-    if (solids && solid[i] >= 0 && solid[j] >= 0) continue;
+    if (i_solid && solid[j] >= 0) continue;
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
-    const double rsq = 1.0 / (pair_inv_r[n] * pair_inv_r[n]);
-    SDPD::add_moments(dx, dy, pair_F[n], rsq, moments[i]);
-    if (newton_pair || j < nlocal) SDPD::add_moments(dx, dy, pair_F[n], rsq, moments[j]);
+    double p[SDPD::MOM_N];
+    SDPD::pair_moments(dx, dy, pair_F[n], pair_inv_r[n] * pair_inv_r[n], p);
+    for (int k = 0; k < SDPD::MOM_N; k++) mi[k] += p[k];
+    if (newton_pair || j < nlocal)
+      for (int k = 0; k < SDPD::MOM_N; k++) moments[j][k] += p[k];
   }
+  for (int k = 0; k < SDPD::MOM_N; k++) moments[i][k] += mi[k];
 }
 
 void PairSDPDQuintic::update_isotropy_coefficients()

@@ -35,17 +35,26 @@ inline void harmonics4(double dx, double dy, double inv_rsq, double &c4, double 
   s4 = 2.0 * c2 * s2;
 }
 
+// the pair's contributions F r^2 {1, cos 4t, sin 4t, cos 8t, sin 8t} to the
+// moments of both its particles (the same for e and -e)
+inline void pair_moments(double dx, double dy, double F, double inv_rsq, double out[MOM_N])
+{
+  double c4, s4;
+  harmonics4(dx, dy, inv_rsq, c4, s4);
+  const double w = F * (dx * dx + dy * dy);
+  out[MOM_M] = w;
+  out[MOM_C4] = w * c4;
+  out[MOM_S4] = w * s4;
+  out[MOM_C8] = w * (c4 * c4 - s4 * s4);
+  out[MOM_S8] = w * 2.0 * c4 * s4;
+}
+
 // add the pair (F = -W'/r, rsq = r^2) to a particle's moments
 inline void add_moments(double dx, double dy, double F, double rsq, double m[MOM_N])
 {
-  double c4, s4;
-  harmonics4(dx, dy, 1.0 / rsq, c4, s4);
-  const double w = F * rsq;
-  m[MOM_M] += w;
-  m[MOM_C4] += w * c4;
-  m[MOM_S4] += w * s4;
-  m[MOM_C8] += w * (c4 * c4 - s4 * s4);
-  m[MOM_S8] += w * 2.0 * c4 * s4;
+  double p[MOM_N];
+  pair_moments(dx, dy, F, 1.0 / rsq, p);
+  for (int k = 0; k < MOM_N; k++) m[k] += p[k];
 }
 
 // (n, alpha, beta) from the moments: sum_j (1 - alpha c4 - beta s4) F r^2 exp(4 i t)
