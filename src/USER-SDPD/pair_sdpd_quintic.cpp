@@ -918,6 +918,7 @@ void *PairSDPDQuintic::extract(const char *name, int &dim)
   if (strcmp(name, "temperature") == 0) return (void *) &temperature;
   if (strcmp(name, "pb") == 0) return (void *) &pback;
   if (strcmp(name, "viscous_form") == 0) return (void *) &viscous_form;
+  if (strcmp(name, "isotropic") == 0) return (void *) &isotropic;
   if (strcmp(name, "beta_max") == 0) return (void *) &beta_max;
   if (strcmp(name, "bb") == 0) return (void *) &bb;
   dim = 1;
