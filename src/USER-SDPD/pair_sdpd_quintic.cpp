@@ -145,7 +145,8 @@ void PairSDPDQuintic::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    pass 1: number density by summation, self term included; also stores the
-   pairs inside the cutoff with F = -W'/r and 1/r for the force pass
+   pairs inside the cutoff with F = -W'/r and 1/r for the force pass, and
+   with isotropic yes the neighbour moments and the weight coefficients
 ------------------------------------------------------------------------- */
 
 void PairSDPDQuintic::compute_density()
@@ -316,7 +317,8 @@ void PairSDPDQuintic::update_eos_terms(int nall)
 /* ----------------------------------------------------------------------
    pass 2: conservative, viscous and random pair forces
    FORM = VISCOUS_A or VISCOUS_B, THERMAL = draw random forces,
-   SOLIDS = boundary particles of fix rigid/noslip-boundary present
+   SOLIDS = boundary particles of fix rigid/noslip-boundary present,
+   ISO = form B's pair friction and noise times the isotropy weight
 ------------------------------------------------------------------------- */
 
 template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::compute_forces()
@@ -942,6 +944,7 @@ double PairSDPDQuintic::memory_usage()
 {
   double bytes = Pair::memory_usage();
   bytes += 5.0 * nmax * sizeof(double) + 3.0 * nmax * sizeof(double);
+  if (moments) bytes += double(SDPD::MOM_N + SDPD::ISO_NCOEF) * nmax * sizeof(double);
   bytes += (double) pair_first.capacity() * sizeof(int);
   bytes += (double) pair_j.capacity() * (sizeof(int) + 2 * sizeof(double));
   return bytes;
