@@ -10,8 +10,9 @@ unbounded values (-1.9 %, -2.2 %); quick -106.1 (-3.6 %, limit 5 %).
 
 The pair's default no-slip extrapolation (extrapolate rigid: the fluid velocity
 relative to the solid's rigid motion is extrapolated) is checked; the published
-form (extrapolate surface: relative to the velocity of the surface point) and
-form A are printed for comparison. Session 7 (same resolution, dx = a/5): rigid
+form (extrapolate surface: relative to the velocity of the surface point), form
+A and form B with the pair's isotropy weight (isotropic yes) are printed for
+comparison. Session 7 (same resolution, dx = a/5): rigid
 -104.3 against -106.3 (-1.9 %); surface -91.4 (-14 %, the same with the walls at
 rest, converging only as ~dx: -11.5 % and -4.2 % at dx = 0.2 and 0.1 in a
 10 x 10 box). The torque at Omega = 0 does not depend on the extrapolation.
@@ -53,15 +54,15 @@ def confined(L):
     return (t[1] - t[0]) / (OMEGAS[1] - OMEGAS[0]), t[0]
 
 
-def torque(work, form, omega, L, dx, tend, extrapolate="rigid"):
-    wd = os.path.join(work, f"{form}_{extrapolate}_L{L:g}_W{omega:g}")
+def torque(work, form, omega, L, dx, tend, extrapolate="rigid", isotropic="no"):
+    wd = os.path.join(work, f"{form}_{extrapolate}{'_iso' if isotropic == 'yes' else ''}_L{L:g}_W{omega:g}")
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.torque")
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", repr(L), repr(L), "--dx",
                     repr(dx), "--rc", repr(4.5 * dx), "--radius", "1", "--count", "1", "--lattice",
                     "--walls", "-o", data], check=True, capture_output=True)
     run(SCRIPT, wd, dict(data=data, Omega=omega, L=L, dx=dx, viscous=form, tend=tend,
-                         extrapolate=extrapolate))
+                         extrapolate=extrapolate, isotropic=isotropic))
     return read_fix_ave_time(os.path.join(wd, "torque.dat"))[-1][1]
 
 
@@ -79,28 +80,31 @@ def full(work, v):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    variants = (("B", "rigid"), ("B", "surface"), ("A", "rigid"))
-    torques = {key: [torque(work, key[0], w, 20.0, 0.2, 4.0, key[1]) for w in OMEGAS] for key in variants}
+    variants = (("B", "rigid", "no"), ("B", "surface", "no"), ("A", "rigid", "no"), ("B", "rigid", "yes"))
+    torques = {key: [torque(work, key[0], w, 20.0, 0.2, 4.0, key[1], key[2]) for w in OMEGAS]
+               for key in variants}
     ref_slope, ref_t0 = confined(20.0)
     print(f"{NAME} Stokes in the 20 x 20 channel: dT/dOmega {ref_slope:.5g}, T(0) {ref_t0:.5g}; unbounded "
           f"{SLOPE:.5g}, {0.5 * SLOPE * GDOT:.5g}", flush=True)
-    for (form, extrapolate), t in torques.items():
+    for (form, extrapolate, iso), t in torques.items():
         s = (t[1] - t[0]) / (OMEGAS[1] - OMEGAS[0])
-        if (form, extrapolate) == variants[0]:
+        if (form, extrapolate, iso) == variants[0]:
             v.check(NAME, s, ref_slope, 3.0, what="form B dT/dOmega (extrapolate rigid; confined Stokes)")
             v.check(NAME, t[0], ref_t0, 3.0, what="form B torque at Omega = 0 (confined Stokes)")
             print(f"{NAME} against unbounded Stokes: dT/dOmega {100 * (s / SLOPE - 1):+.2f} %, "
                   f"T(0) {100 * (t[0] / (0.5 * SLOPE * GDOT) - 1):+.2f} % (information)", flush=True)
         else:
-            print(f"{NAME} form {form} extrapolate {extrapolate} dT/dOmega: {s:.4g}, reference "
-                  f"{ref_slope:.4g}, error {100 * abs(s - ref_slope) / abs(ref_slope):.2g}% (information: not "
-                  "expected to pass)", flush=True)
+            what = f"form {form} extrapolate {extrapolate}{' isotropic yes' if iso == 'yes' else ''}"
+            print(f"{NAME} {what} dT/dOmega: {s:.4g}, T(0) {t[0]:.4g}; reference {ref_slope:.4g}, "
+                  f"{ref_t0:.4g}: errors {100 * (s / ref_slope - 1):+.2f} %, {100 * (t[0] / ref_t0 - 1):+.2f} % "
+                  "(information)", flush=True)
     fig, ax = plt.subplots(figsize=(6, 4.5))
     grid = [-0.01 + 0.001 * k for k in range(71)]
     ax.plot(grid, [SLOPE * (0.5 * GDOT + w) for w in grid], "k:", label="Stokes unbounded, -4 pi eta a^2 (gdot/2 + Omega)")
     ax.plot(grid, [ref_t0 + ref_slope * w for w in grid], "k-", label="Stokes in the 20 x 20 channel")
-    for (form, extrapolate), t in torques.items():
-        ax.plot(OMEGAS, t, "o--", label=f"SDPD form {form}, extrapolate {extrapolate}")
+    for (form, extrapolate, iso), t in torques.items():
+        ax.plot(OMEGAS, t, "o--", label=f"SDPD form {form}, extrapolate {extrapolate}"
+                f"{', isotropic' if iso == 'yes' else ''}")
     ax.set_xlabel("Omega")
     ax.set_ylabel("torque T")
     ax.legend()
