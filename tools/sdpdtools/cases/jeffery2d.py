@@ -37,7 +37,11 @@ anisotropic by about 2 % at h = 1.5 dx (0.7 % at 2 dx; doc/pair_sdpd_quintic.rst
 sdpdtools.lattice_viscosity), and resolution. In the 12 x 12 box (Stokes p + q
 0.9624) p + q is -7.2 % at dx 0.2, h 1.5 dx; -5.3 % at dx 0.15, h 1.5 dx; -3.6 %
 at dx 0.15, h 2 dx. The full case therefore runs at dx 0.15, h = 2 dx (r_c 0.9
-as before; about 70 min on one core); the quick one stays at dx 0.2, h 1.5 dx.
+as before; about 60 min on one core); the quick one stays at dx 0.2, h 1.5 dx.
+Session 9 at dx 0.15, h 2 dx: p/q 1.8068 (-0.15 %, PASS), (p + q)/gammadot
+0.9688 (-2.19 %, PASS), half turn 6.772 (+2.23 %, PASS); the disk 0.4923
+(-0.57 %). The pair's isotropy weight does less for the ellipse than for a disk
+(results/box12.txt).
 """
 import math
 import os
@@ -50,7 +54,7 @@ from ..report import results_dir, save_png
 from .. import stokes_channel
 
 NAME = "jeffery2d"
-SUMMARY = "ellipse (general shape) in shear vs Stokes in the same channel: rate ratio 5 %, half period 3 %"
+SUMMARY = "ellipse (general shape) in shear vs Stokes in the same channel: rate ratio 5 %, p + q and half period 3 %"
 SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.jeffery2d")
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 GAMMADOT = 0.10575
