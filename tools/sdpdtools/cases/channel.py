@@ -15,9 +15,9 @@ wall force over eta (2 vw/H) Lx is checked against it over one period of the
 shear, after the start-up (strain 0.1): within 0.05 % (A) and 0.1 % (B)
 (measured 0.008 % and 0.03 %; the deficit itself is 1.7 %). Form B with the
 pair's isotropy weight (isotropic yes, 2D) against form A's lattice viscosity:
-mean 0.1 %, at every strain 0.2 %. This is why
-free solids in sheared T = 0 fluid with form B turn a few per cent slowly
-(torque2d's free_disk.txt, jeffery2d).
+mean 0.1 %, at every strain 0.2 %. This is one of the two reasons why free
+solids in sheared T = 0 fluid with form B turn a few per cent slowly (torque2d's
+free_disk.txt, jeffery2d); the slip of beta_max 1.5 is the other.
 """
 import os
 import numpy as np
@@ -28,7 +28,8 @@ from ..chunks import last_block
 from .. import lattice_viscosity
 
 NAME = "channel"
-SUMMARY = "Couette and Poiseuille flow between no-slip walls, 2D/3D: L2 profile error < 1 %"
+SUMMARY = ("Couette and Poiseuille flow between no-slip walls, 2D/3D: L2 profile error < 1 %; "
+           "Couette wall stress vs the lattice viscosity of forms A and B")
 SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.channel")
 H, VMAX = 1.0, 0.1
 GAMMADOT = 2 * VMAX / H          # Couette
