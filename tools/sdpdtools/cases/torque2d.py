@@ -29,7 +29,11 @@ which on the sheared T = 0 fluid lattice is anisotropic and strain-periodic
 stress of this channel without the disk follows it to 0.1 %, see
 doc/pair_sdpd_quintic.rst); the slope and T(0) deficits are of that size. A
 held disk at the confined free rate (10 x 10) feels a torque that follows the
-Couette wall stress's dips with period 1 in strain.
+Couette wall stress's dips with period 1 in strain. With the pair's isotropy
+weight (isotropic yes, printed by the full case) slope and T(0) are -2.02 % and
+-1.82 %: most of the held disk's 2-3 % is not the lattice but resolution, and
+it cancels in their ratio, the free rate (a free disk with isotropic yes and
+beta_max 10 turns at the confined Stokes rate to 0.05 %, results/free_disk.txt).
 """
 import math
 import os
