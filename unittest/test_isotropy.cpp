@@ -67,7 +67,11 @@ void viscosities(const std::vector<Neighbour> &nb, const double *c, double &shea
 std::vector<double> coefficients(const std::vector<Neighbour> &nb, double cap)
 {
   double m[SDPD::MOM_N] = {0.0, 0.0, 0.0, 0.0, 0.0};
-  for (const auto &q : nb) SDPD::add_moments(q.x, q.y, q.F, q.rsq, m);
+  for (const auto &q : nb) {
+    double p[SDPD::MOM_N];
+    SDPD::pair_moments(q.x, q.y, q.F, 1.0 / q.rsq, p);
+    for (int k = 0; k < SDPD::MOM_N; k++) m[k] += p[k];
+  }
   std::vector<double> c(SDPD::ISO_NCOEF);
   SDPD::isotropy_coefficients(m, cap, c.data());
   return c;

@@ -49,14 +49,6 @@ inline void pair_moments(double dx, double dy, double F, double inv_rsq, double 
   out[MOM_S8] = w * 2.0 * c4 * s4;
 }
 
-// add the pair (F = -W'/r, rsq = r^2) to a particle's moments
-inline void add_moments(double dx, double dy, double F, double rsq, double m[MOM_N])
-{
-  double p[MOM_N];
-  pair_moments(dx, dy, F, 1.0 / rsq, p);
-  for (int k = 0; k < MOM_N; k++) m[k] += p[k];
-}
-
 // (n, alpha, beta) from the moments: sum_j (1 - alpha c4 - beta s4) F r^2 exp(4 i t)
 // = 0 is linear in (alpha, beta) (it brings in the order-8 harmonic); |(alpha,
 // beta)| is capped at amax so that the weight stays positive in a disordered

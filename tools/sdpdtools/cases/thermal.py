@@ -42,16 +42,15 @@ def one(dim, work, v, case, nrun, neq, limit_v2, limit_kurt, limit_rho, viscous=
     wd = os.path.join(work, f"{dim}d{viscous}{'_iso' if isotropic else ''}")
     run(SCRIPT, wd, dict(dim=dim, nrun=nrun, neq=neq, viscous=viscous, isotropic="yes" if isotropic else "no",
                          **s))
-    if isotropic:
-        viscous += " isotropic"
+    form = viscous + (" isotropic" if isotropic else "")
     avg = read_fix_ave_time(os.path.join(wd, "averages.dat"))[-1]
     v2, vx2, vx4, rho = avg[1], avg[2], avg[3], avg[4]
     mass = s["dx"] ** dim
     v2_ref = dim * s["T"] / mass
     err_se = block_error(os.path.join(wd, "blocks.dat"))
-    v.check(case, v2, v2_ref, limit_v2, what=f"{dim}D form {viscous} <v^2> (block s.e. {err_se:.2g}%)")
-    v.check(case, vx4 / vx2 ** 2, 3.0, limit_kurt, what=f"{dim}D form {viscous} velocity kurtosis")
-    v.check(case, rho, 1.0, limit_rho, what=f"{dim}D form {viscous} mean density")
+    v.check(case, v2, v2_ref, limit_v2, what=f"{dim}D form {form} <v^2> (block s.e. {err_se:.2g}%)")
+    v.check(case, vx4 / vx2 ** 2, 3.0, limit_kurt, what=f"{dim}D form {form} velocity kurtosis")
+    v.check(case, rho, 1.0, limit_rho, what=f"{dim}D form {form} mean density")
     return wd, v2_ref / dim
 
 
