@@ -71,18 +71,21 @@ TRAJECTORIES = {"closed": ((0.0, 2.1), 14.0), "open": ((-6.0, 0.9), 15.0)}
 FINE = dict(offset=(0.0, 2.1), nstrain=14.0, box=12.0, dx=0.1, gammadot=4 * GAMMADOT)
 
 
-def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1):
-    wd = os.path.join(work, f"{name}_dx{dx:g}")
+def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1,
+             hdx=1.5, tag="", **pair_vars):
+    """pair_vars: further -var settings of in.two_disks (isotropic, beta_max, sc, lub)"""
+    wd = os.path.join(work, f"{name}_dx{dx:g}{tag}")
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.two")
     c = 0.5 * box
     x1, y1 = c - 0.5 * offset[0], c - 0.5 * offset[1]
     x2, y2 = c + 0.5 * offset[0], c + 0.5 * offset[1]
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(box), str(box),
-                    "--dx", str(dx), "--rc", str(4.5 * dx), "--radius", "1", "--walls",
+                    "--dx", str(dx), "--rc", str(3 * hdx * dx), "--radius", "1", "--walls",
                     "--at", str(x1), str(y1), "--at", str(x2), str(y2), "-o", data],
                    check=True, capture_output=True)
-    run(SCRIPT, wd, dict(data=data, L=box, dx=dx, gammadot=gammadot, nstrain=nstrain), nprocs=nprocs)
+    run(SCRIPT, wd, dict(data=data, L=box, dx=dx, gammadot=gammadot, nstrain=nstrain, hdx=hdx, **pair_vars),
+        nprocs=nprocs)
     return read_centres(os.path.join(wd, "centres.dat"))
 
 
