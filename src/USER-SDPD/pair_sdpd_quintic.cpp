@@ -72,8 +72,8 @@ PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
     uniform_kernel(false), isotropic(0), solids(nullptr), solid(nullptr), bdata(nullptr),
     rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
     nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
-    invd2(nullptr), fcheck(nullptr), moments(nullptr), isocoef(nullptr),
-    comm_mode(COMM_DENSITY), dt_warned(0)
+    invd2(nullptr), fcheck(nullptr), moments(nullptr), isocoef(nullptr), solid_list_step(-1),
+    selfdens(nullptr), comm_mode(COMM_DENSITY), dt_warned(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sdpd_quintic);
   restartinfo = 1;
@@ -87,6 +87,7 @@ PairSDPDQuintic::~PairSDPDQuintic()
 {
   if (copymode) return;
   memory->destroy(numdens);
+  memory->destroy(selfdens);
   memory->destroy(massdens);
   memory->destroy(pressure);
   memory->destroy(pterm);
@@ -157,8 +158,11 @@ void PairSDPDQuintic::compute_density()
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
 
+  // with solids the passes use build_solid_list's list, its density
+  // from the atom's own solid to start from
+  if (solids && (neighbor->ago == 0 || neighbor->lastcall != solid_list_step)) build_solid_list();
   const int nzero = newton_pair ? nall : nlocal;
-  for (int i = 0; i < nzero; i++) numdens[i] = 0.0;
+  for (int i = 0; i < nzero; i++) numdens[i] = solids ? selfdens[i] : 0.0;
   if (isotropic)
     for (int i = 0; i < nzero; i++)
       for (int k = 0; k < SDPD::MOM_N; k++) moments[i][k] = 0.0;
@@ -179,8 +183,8 @@ void PairSDPDQuintic::compute_density()
     const int i = ilist[ii];
     const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    const int *const jlist = solids ? solid_j.data() + solid_first[ii] : firstneigh[i];
+    const int jnum = solids ? solid_first[ii + 1] - solid_first[ii] : numneigh[i];
     const QuinticKernel *const krow = kernel_row(itype);
     const double *const cutsqi = cutsq[itype];
     double di = krow[itype].wnorm * w0;
@@ -253,6 +257,63 @@ void PairSDPDQuintic::compute_density()
   if (newton_pair) comm->reverse_comm(this, isotropic ? 1 + SDPD::MOM_N : 1);
   if (isotropic) update_isotropy_coefficients();
   comm->forward_comm(this, isotropic ? 1 + SDPD::ISO_NCOEF : 1);
+}
+
+/* ----------------------------------------------------------------------
+   solids, at each neighbour-list build: the list the passes use. Pairs of
+   one solid never interact and, the solid being rigid, their part of the
+   boundary density is constant: it is summed here once into selfdens and
+   the pairs are left out (a quarter of all pairs at phi = 0.5). Not
+   when the box changes: a solid spanning a periodic box (a wall) would see
+   its own images move. The fluid-boundary pairs are put last so that the
+   force pass's branch on the kind of pair is predictable.
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::build_solid_list()
+{
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const bool constant_self = !domain->box_change;
+
+  for (int i = 0; i < (newton_pair ? nall : nlocal); i++) selfdens[i] = 0.0;
+  const int inum = list->inum;
+  solid_first.resize(inum + 1);
+  size_t total = 0;
+  for (int ii = 0; ii < inum; ii++) total += list->numneigh[list->ilist[ii]];
+  if (solid_j.size() < total) solid_j.resize(total);
+  int *const out = solid_j.data();
+  int n = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *const jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    const QuinticKernel *const krow = kernel_row(type[i]);
+    const double *const cutsqi = cutsq[type[i]];
+    const int si = solid[i];
+    solid_first[ii] = n;
+    for (int last = 0; last < 2; last++)
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK, sj = solid[j];
+        const bool fb = (si >= 0) != (sj >= 0);
+        if (fb != (last == 1)) continue;
+        if (constant_self && si >= 0 && sj == si) {
+          const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+          const double rsq = dx * dx + dy * dy + dz * dz;
+          if (rsq >= cutsqi[type[j]]) continue;
+          const QuinticKernel &k = krow[type[j]];
+          const double wij = k.wnorm * QuinticKernel::w(std::sqrt(rsq) * k.inv_h);
+          selfdens[i] += wij;
+          if (newton_pair || j < nlocal) selfdens[j] += wij;
+          continue;
+        }
+        out[n++] = j;
+      }
+  }
+  solid_first[inum] = n;
+  solid_list_step = neighbor->lastcall;
 }
 
 /* ----------------------------------------------------------------------
@@ -560,6 +621,7 @@ void PairSDPDQuintic::grow_peratom()
   if (atom->nmax <= nmax && (!isotropic || moments)) return;
   nmax = atom->nmax;
   memory->destroy(numdens);
+  memory->destroy(selfdens);
   memory->destroy(massdens);
   memory->destroy(pressure);
   memory->destroy(pterm);
@@ -568,6 +630,8 @@ void PairSDPDQuintic::grow_peratom()
   memory->destroy(moments);
   memory->destroy(isocoef);
   memory->create(numdens, nmax, "pair:numdens");
+  memory->create(selfdens, nmax, "pair:selfdens");
+  solid_list_step = -1;    // selfdens is gone
   memory->create(massdens, nmax, "pair:massdens");
   memory->create(pressure, nmax, "pair:pressure");
   memory->create(pterm, nmax, "pair:pterm");
@@ -943,9 +1007,10 @@ void *PairSDPDQuintic::extract_peratom(const char *name, int &ncol)
 double PairSDPDQuintic::memory_usage()
 {
   double bytes = Pair::memory_usage();
-  bytes += 5.0 * nmax * sizeof(double) + 3.0 * nmax * sizeof(double);
+  bytes += 6.0 * nmax * sizeof(double) + 3.0 * nmax * sizeof(double);
   if (moments) bytes += double(SDPD::MOM_N + SDPD::ISO_NCOEF) * nmax * sizeof(double);
   bytes += (double) pair_first.capacity() * sizeof(int);
   bytes += (double) pair_j.capacity() * (sizeof(int) + 2 * sizeof(double));
+  bytes += (double) (solid_first.capacity() + solid_j.capacity()) * sizeof(int);
   return bytes;
 }

@@ -102,6 +102,14 @@ class PairSDPDQuintic : public Pair {
   std::vector<double> pair_F;
   std::vector<double> pair_inv_r;
 
+  // with solids, the neighbour list as the passes use it, rebuilt with
+  // LAMMPS's list (build_solid_list): for the ii-th atom [solid_first[ii],
+  // solid_first[ii + 1]) of solid_j, fluid-boundary pairs last
+  std::vector<int> solid_first;
+  std::vector<int> solid_j;
+  bigint solid_list_step;    // neighbor->lastcall it was built for; -1: none
+  double *selfdens;          // per atom: density from its own solid (constant)
+
   // per-i scratch of the density pass: the kernel batch of all neighbours
   std::vector<int> batch_j;
   std::vector<double> batch_rsq, batch_w, batch_F, batch_inv_r, batch_in;
@@ -119,6 +127,7 @@ class PairSDPDQuintic : public Pair {
   void compute_density();
   [[noreturn]] void same_position_error(int i, int j);
   void add_pair_moments(int i, int first, int last);
+  void build_solid_list();
   void update_isotropy_coefficients();
   void update_eos_terms(int nall);
   template <int FORM, int THERMAL, int SOLIDS, int ISO> void compute_forces();
