@@ -178,6 +178,7 @@ void PairSDPDQuintic::compute_density()
   const QuinticKernel &k0 = kernel_row(1)[1];
 
   pair_first.resize(inum + 1);
+  if (solids) pair_fb.resize(inum);
   int npair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -185,6 +186,7 @@ void PairSDPDQuintic::compute_density()
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const int *const jlist = solids ? solid_j.data() + solid_first[ii] : firstneigh[i];
     const int jnum = solids ? solid_first[ii + 1] - solid_first[ii] : numneigh[i];
+    const int nplain = solids ? solid_nplain[ii] : jnum;    // then fluid-boundary pairs
     const QuinticKernel *const krow = kernel_row(itype);
     const double *const cutsqi = cutsq[itype];
     double di = krow[itype].wnorm * w0;
@@ -218,6 +220,7 @@ void PairSDPDQuintic::compute_density()
                          batch_F.data(), batch_inv_r.data(), batch_in.data());
       for (int jj = 0; jj < jnum; jj++) {
         const int j = batch_j[jj];
+        if (jj == nplain) pair_fb[ii] = npair;
         if (batch_rsq[jj] == 0.0) same_position_error(i, j);
         const double wij = batch_w[jj];
         di += wij;
@@ -230,6 +233,7 @@ void PairSDPDQuintic::compute_density()
     } else {
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
+        if (jj == nplain) pair_fb[ii] = npair;
         const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
         const double rsq = dx * dx + dy * dy + dz * dz;
         const int jtype = type[j];
@@ -249,6 +253,7 @@ void PairSDPDQuintic::compute_density()
       }
     }
     numdens[i] += di;
+    if (solids && nplain == jnum) pair_fb[ii] = npair;
     if (isotropic) add_pair_moments(i, pair_first[ii], npair);
   }
   pair_first[inum] = npair;
@@ -281,6 +286,7 @@ void PairSDPDQuintic::build_solid_list()
   for (int i = 0; i < (newton_pair ? nall : nlocal); i++) selfdens[i] = 0.0;
   const int inum = list->inum;
   solid_first.resize(inum + 1);
+  solid_nplain.resize(inum);
   size_t total = 0;
   for (int ii = 0; ii < inum; ii++) total += list->numneigh[list->ilist[ii]];
   if (solid_j.size() < total) solid_j.resize(total);
@@ -294,7 +300,8 @@ void PairSDPDQuintic::build_solid_list()
     const double *const cutsqi = cutsq[type[i]];
     const int si = solid[i];
     solid_first[ii] = n;
-    for (int last = 0; last < 2; last++)
+    for (int last = 0; last < 2; last++) {
+      if (last) solid_nplain[ii] = n - solid_first[ii];
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK, sj = solid[j];
         const bool fb = (si >= 0) != (sj >= 0);
@@ -311,6 +318,7 @@ void PairSDPDQuintic::build_solid_list()
         }
         out[n++] = j;
       }
+    }
   }
   solid_first[inum] = n;
   solid_list_step = neighbor->lastcall;
@@ -411,6 +419,26 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const double pti = pterm[i], idi = invd2[i];
     const int first = pair_first[ii], npairs = pair_first[ii + 1] - first;
+    const int nplain = SOLIDS ? pair_fb[ii] - first : npairs;    // then fluid-boundary pairs
+
+    // their no-slip factor beta in one vectorised batch (a square root and a
+    // division per pair, most of their extra cost)
+    if (SOLIDS) {
+      const int nfb = npairs - nplain;
+      if ((int) fb_beta.size() < nfb)
+        for (auto *v : {&fb_a, &fb_g1, &fb_g2, &fb_beta}) v->resize(nfb);
+      const double sgn = solid[i] < 0 ? 1.0 : -1.0;
+      for (int k = 0; k < nfb; k++) {
+        const int j = pj[first + nplain + k];
+        const double del_fb[3] = {sgn * (xi - x[j][0]), sgn * (yi - x[j][1]), sgn * (zi - x[j][2])};
+        double g[3];
+        SDPD::noslip_geometry(del_fb, bdata[solid[i] < 0 ? j : i], g);
+        fb_a[k] = g[0];
+        fb_g1[k] = g[1];
+        fb_g2[k] = g[2];
+      }
+      SDPD::noslip_beta_batch(fb_a.data(), fb_g1.data(), fb_g2.data(), nfb, beta_max, fb_beta.data());
+    }
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
 
     // form B at T > 0: draw the Gaussians of all pairs of i in one vectorised
@@ -434,8 +462,8 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
 
       // particles of one solid never interact, of different solids only with bb
-      // (the paper's BB model); skip before any arithmetic (most pairs in dense
-      // suspensions)
+      // (the paper's BB model); build_solid_list left out the pairs of one
+      // solid unless the box changes
       if (SOLIDS && solid[i] >= 0 && solid[j] >= 0 && (!bb_pairs || solid[i] == solid[j])) continue;
 
       const double Fij = pF[first + jj], inv_r = pir[first + jj];
@@ -444,7 +472,7 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
       double pt_i = pti, pt_j = pterm[j];
       double noise_scale = 1.0;
 
-      if (SOLIDS && ((solid[i] >= 0) != (solid[j] >= 0))) {
+      if (SOLIDS && jj >= nplain) {
         // fluid-boundary pair: no-slip velocity of the boundary particle and
         // Neumann pressure p_b = p_f
         const bool i_fluid = solid[i] < 0;
@@ -452,7 +480,8 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
         const double sgn = i_fluid ? 1.0 : -1.0;
         const double del_fb[3] = {sgn * dx, sgn * dy, sgn * dz};
         double dv[3];
-        const double beta = SDPD::noslip_relative_velocity(del_fb, bdata[bd], v[fl], beta_max, dv, mode);
+        const double beta = fb_beta[jj - nplain];
+        SDPD::noslip_velocity(del_fb, bdata[bd], v[fl], beta, dv, mode);
         if (THERMAL) noise_scale = std::sqrt(beta);
         dvx = sgn * dv[0];
         dvy = sgn * dv[1];
@@ -1009,8 +1038,8 @@ double PairSDPDQuintic::memory_usage()
   double bytes = Pair::memory_usage();
   bytes += 6.0 * nmax * sizeof(double) + 3.0 * nmax * sizeof(double);
   if (moments) bytes += double(SDPD::MOM_N + SDPD::ISO_NCOEF) * nmax * sizeof(double);
-  bytes += (double) pair_first.capacity() * sizeof(int);
+  bytes += (double) (pair_first.capacity() + pair_fb.capacity()) * sizeof(int);
   bytes += (double) pair_j.capacity() * (sizeof(int) + 2 * sizeof(double));
-  bytes += (double) (solid_first.capacity() + solid_j.capacity()) * sizeof(int);
+  bytes += (double) (solid_first.capacity() + solid_nplain.capacity() + solid_j.capacity()) * sizeof(int);
   return bytes;
 }

@@ -96,8 +96,9 @@ class PairSDPDQuintic : public Pair {
   // the pairs inside the cutoff, found by the density pass and reused by the
   // force pass at the same positions (no second sqrt, division, kernel or
   // cutoff test): for the ii-th owned atom of the list the range
-  // [pair_first[ii], pair_first[ii + 1]) of j, F = -W'(r)/r and 1/r
-  std::vector<int> pair_first;
+  // [pair_first[ii], pair_first[ii + 1]) of j, F = -W'(r)/r and 1/r; with
+  // solids the fluid-boundary pairs from pair_fb[ii] on
+  std::vector<int> pair_first, pair_fb;
   std::vector<int> pair_j;
   std::vector<double> pair_F;
   std::vector<double> pair_inv_r;
@@ -105,7 +106,8 @@ class PairSDPDQuintic : public Pair {
   // with solids, the neighbour list as the passes use it, rebuilt with
   // LAMMPS's list (build_solid_list): for the ii-th atom [solid_first[ii],
   // solid_first[ii + 1]) of solid_j, fluid-boundary pairs last
-  std::vector<int> solid_first;
+  // (from solid_first[ii] + solid_nplain[ii] on)
+  std::vector<int> solid_first, solid_nplain;
   std::vector<int> solid_j;
   bigint solid_list_step;    // neighbor->lastcall it was built for; -1: none
   double *selfdens;          // per atom: density from its own solid (constant)
@@ -113,6 +115,10 @@ class PairSDPDQuintic : public Pair {
   // per-i scratch of the density pass: the kernel batch of all neighbours
   std::vector<int> batch_j;
   std::vector<double> batch_rsq, batch_w, batch_F, batch_inv_r, batch_in;
+
+  // per-i scratch of the force pass with solids: the fluid-boundary pairs'
+  // geometry (sdpd_boundary.h) and no-slip factor beta
+  std::vector<double> fb_a, fb_g1, fb_g2, fb_beta;
 
   // per-i scratch of the thermal form-B loop
   std::vector<tagint> pair_tag;

@@ -8,6 +8,8 @@
 #ifndef SDPD_BOUNDARY_H
 #define SDPD_BOUNDARY_H
 
+#include "sdpd_clones.h"
+
 #include <cmath>
 
 namespace SDPD {
@@ -41,31 +43,58 @@ enum BoundaryColumn {
 // viscous fluid is 14 % low at dx = a/5 (validation B3), RIGID's 2 %.
 enum Extrapolation { EXTRAPOLATE_RIGID = 0, EXTRAPOLATE_SURFACE = 1 };
 
-// v_f - v_b for a fluid particle f and a boundary particle b, del_fb = r_f - r_b.
-// Returns beta (beta_max when f is inside the solid, d_f <= 0): the pair's
-// friction is beta times that of a fluid pair, so at T > 0 its random force
-// must be sqrt(beta) times larger (fluctuation-dissipation).
-inline double noslip_relative_velocity(const double del_fb[3], const double *b, const double vf[3],
-                                       double beta_max, double out[3],
-                                       Extrapolation mode = EXTRAPOLATE_RIGID)
+// The extrapolation factor beta = 1 + d_b/d_f in three steps, so that the
+// pair style can take the costly middle one (square root, division) for all
+// fluid-boundary pairs of a particle in one vectorised batch.
+// 1. The pair's geometry g = (a, g1, g2), del_fb = r_f - r_b: for a disk or
+//    sphere of radius a, g1 = |r_f - R|^2 and g2 = (R - r_b).(r_f - R); for a
+//    plane (a <= 0; also the tangent plane of a general shape) g1 = d_f and
+//    g2 = d_b.
+inline void noslip_geometry(const double del_fb[3], const double *b, double g[3])
+{
+  g[0] = b[B_RADIUS];
+  if (g[0] > 0.0) {
+    const double rel[3] = {del_fb[0] - b[B_CENTER], del_fb[1] - b[B_CENTER + 1],
+                           del_fb[2] - b[B_CENTER + 2]};    // r_f - R
+    g[1] = rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2];
+    g[2] = b[B_CENTER] * rel[0] + b[B_CENTER + 1] * rel[1] + b[B_CENTER + 2] * rel[2];
+  } else {
+    const double *n = b + B_NORMAL;
+    g[2] = b[B_DEPTH];
+    g[1] = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - g[2];
+  }
+}
+
+// 2. beta from the geometry, capped at beta_max (also when f is inside the
+//    solid, d_f <= 0). For the disk/sphere d_b = a + (R - r_b).n and
+//    d_f = |r_f - R| - a with n = (r_f - R)/|r_f - R|: both are taken times
+//    |r_f - R|, so one division. Branch-free (it is the body of the batch).
+inline double noslip_beta(double a, double g1, double g2, double beta_max)
+{
+  const bool round = a > 0.0;
+  const double dist = std::sqrt(round ? g1 : 0.0);
+  const double df = round ? dist - a : g1;
+  const double num = round ? a * dist + g2 : g2;
+  const double den = round ? dist * df : g1;
+  const bool capped = !(df > 0.0 && num < (beta_max - 1.0) * den);
+  return capped ? beta_max : 1.0 + num / (capped ? 1.0 : den);
+}
+
+// the same for n pairs, their geometry in three arrays
+SDPD_CLONES inline void noslip_beta_batch(const double *__restrict a, const double *__restrict g1,
+                                          const double *__restrict g2, int n, double beta_max,
+                                          double *__restrict beta)
+{
+  for (int m = 0; m < n; ++m) beta[m] = noslip_beta(a[m], g1[m], g2[m], beta_max);
+}
+
+// 3. v_f - v_b for a fluid particle f and a boundary particle b with the
+//    pair's beta (see Extrapolation).
+inline void noslip_velocity(const double del_fb[3], const double *b, const double vf[3],
+                            double beta, double out[3], Extrapolation mode = EXTRAPOLATE_RIGID)
 {
   const double rel[3] = {del_fb[0] - b[B_CENTER], del_fb[1] - b[B_CENTER + 1],
                          del_fb[2] - b[B_CENTER + 2]};    // r_f - R
-  double n[3], df, db;
-  if (b[B_RADIUS] > 0.0) {
-    const double dist = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
-    const double inv = dist > 0.0 ? 1.0 / dist : 0.0;
-    for (int d = 0; d < 3; d++) n[d] = rel[d] * inv;
-    df = dist - b[B_RADIUS];
-    db = b[B_RADIUS] + b[B_CENTER] * n[0] + b[B_CENTER + 1] * n[1] + b[B_CENTER + 2] * n[2];
-  } else {
-    for (int d = 0; d < 3; d++) n[d] = b[B_NORMAL + d];
-    db = b[B_DEPTH];
-    df = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - db;
-  }
-  double beta = beta_max;
-  if (df > 0.0 && 1.0 + db / df < beta_max) beta = 1.0 + db / df;
-
   const double *V = b + B_VEL, *W = b + B_OMEGA;
   // the rigid velocity u(R + arm) of the solid
   auto rigid_velocity = [V, W](const double arm[3], double u[3]) {
@@ -74,8 +103,17 @@ inline double noslip_relative_velocity(const double del_fb[3], const double *b, 
     u[2] = V[2] + W[0] * arm[1] - W[1] * arm[0];
   };
   if (mode == EXTRAPOLATE_SURFACE) {
-    // s - R = (r_f - R) - d_f n, for the disk/sphere and the plane alike
-    const double sR[3] = {rel[0] - df * n[0], rel[1] - df * n[1], rel[2] - df * n[2]};
+    // s - R = (r_f - R) - d_f n: a (r_f - R)/|r_f - R| for the disk/sphere
+    double sR[3];
+    if (b[B_RADIUS] > 0.0) {
+      const double dist = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
+      const double scale = dist > 0.0 ? b[B_RADIUS] / dist : 0.0;
+      for (int d = 0; d < 3; d++) sR[d] = scale * rel[d];
+    } else {
+      const double *n = b + B_NORMAL;
+      const double df = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - b[B_DEPTH];
+      for (int d = 0; d < 3; d++) sR[d] = rel[d] - df * n[d];
+    }
     double vs[3];
     rigid_velocity(sR, vs);
     for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - vs[d]);
@@ -86,6 +124,19 @@ inline double noslip_relative_velocity(const double del_fb[3], const double *b, 
     rigid_velocity(bR, ub);
     for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - uf[d]) + uf[d] - ub[d];
   }
+}
+
+// The three steps for one pair: v_f - v_b into out, returns beta. The pair's
+// friction is beta times that of a fluid pair, so at T > 0 its random force
+// must be sqrt(beta) times larger (fluctuation-dissipation).
+inline double noslip_relative_velocity(const double del_fb[3], const double *b, const double vf[3],
+                                       double beta_max, double out[3],
+                                       Extrapolation mode = EXTRAPOLATE_RIGID)
+{
+  double g[3];
+  noslip_geometry(del_fb, b, g);
+  const double beta = noslip_beta(g[0], g[1], g[2], beta_max);
+  noslip_velocity(del_fb, b, vf, beta, out, mode);
   return beta;
 }
 
