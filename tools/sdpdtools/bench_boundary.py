@@ -14,7 +14,7 @@ atom_modify map array
 boundary p p p
 comm_modify vel yes
 neighbor 0.045 bin
-neigh_modify delay 0 every 1 check yes
+neigh_modify {neigh}
 read_data {data}
 group fluid type 1
 group boundary type 2
@@ -33,8 +33,11 @@ run 200
 """
 
 
-def measure(work, kind):
-    wd = os.path.join(work, "boundary", kind)
+def measure(work, kind, rebuild_every=None):
+    """rebuild_every: rebuild the neighbour lists every so many steps (as a
+    flowing suspension does; with solids the pair's own list is rebuilt with
+    them); default: only when atoms moved half the skin (here: once)."""
+    wd = os.path.join(work, "boundary", kind if rebuild_every is None else f"{kind}_every{rebuild_every}")
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.bench")
     args = ["/usr/bin/python3", BUILDER, "--dim", "2", "--box", "16", "16", "--dx", "0.1", "--rc",
@@ -48,7 +51,9 @@ def measure(work, kind):
               if kind == "suspension" else "")
     script = os.path.join(wd, "in.bench")
     with open(script, "w") as f:
-        f.write(COMMON.format(data=data, solids=solids))
+        neigh = ("delay 0 every 1 check yes" if rebuild_every is None
+                 else f"delay 0 every {rebuild_every} check no")
+        f.write(COMMON.format(data=data, solids=solids, neigh=neigh))
     log = run(script, wd)
     loop = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", log)[-1]
     modify = re.findall(r"^Modify\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", log, re.M)[-1]
