@@ -31,7 +31,9 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -67,7 +69,7 @@ const char cite_sdpd_quintic[] =
 /* ---------------------------------------------------------------------- */
 
 PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
-    Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
+    Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0), pback_auto(0), pback_now(0.0),
     check_every(100), beta_max(1.5), bb(0), extrapolation(SDPD::EXTRAPOLATE_RIGID),
     uniform_kernel(false), isotropic(0), solids(nullptr), solid(nullptr), bdata(nullptr),
     rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
@@ -381,6 +383,44 @@ void PairSDPDQuintic::update_eos_terms(int nall)
     invd2[i] = 1.0 / (d * d);
     pterm[i] = pressure[i] * invd2[i];
   }
+  if (!pback_auto) return;
+
+  // pb auto: the same shift for owned and ghost atoms on every rank
+  pback_now = -mean_fluid_pressure();
+  for (int i = 0; i < nall; i++) {
+    pressure[i] += pback_now;
+    pterm[i] = pressure[i] * invd2[i];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pb auto: the mean equation-of-state pressure of the fluid particles (not
+   of boundary particles), the same on any number of ranks: summed in fixed
+   point (integers add associatively), scaled by a power of two so that the
+   sum cannot overflow
+------------------------------------------------------------------------- */
+
+double PairSDPDQuintic::mean_fluid_pressure()
+{
+  const int nlocal = atom->nlocal;
+  double local[2] = {0.0, 0.0}, global[2];    // max |p|, count
+  for (int i = 0; i < nlocal; i++) {
+    if (solids && solid[i] >= 0) continue;
+    local[0] = std::max(local[0], std::fabs(pressure[i]));
+    local[1] += 1.0;
+  }
+  MPI_Allreduce(&local[0], &global[0], 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&local[1], &global[1], 1, MPI_DOUBLE, MPI_SUM, world);
+  if (global[1] == 0.0 || global[0] == 0.0) return 0.0;
+
+  int e;
+  std::frexp(global[0] * global[1], &e);    // max |p| * count < 2^e
+  const double scale = std::ldexp(1.0, 62 - e);
+  int64_t sum = 0, all = 0;
+  for (int i = 0; i < nlocal; i++)
+    if (!solids || solid[i] < 0) sum += (int64_t) std::llround(pressure[i] * scale);
+  MPI_Allreduce(&sum, &all, 1, MPI_INT64_T, MPI_SUM, world);
+  return (double) all / scale / global[1];
 }
 
 /* ----------------------------------------------------------------------
@@ -691,6 +731,7 @@ void PairSDPDQuintic::settings(int narg, char **arg)
 
   viscous_form = VISCOUS_B;
   pback = 0.0;
+  pback_auto = 0;
   check_every = 100;
   beta_max = 1.5;
   bb = 0;
@@ -708,7 +749,8 @@ void PairSDPDQuintic::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sdpd/quintic: viscous must be A or B, got {}",
                    arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "pb") == 0) {
-      pback = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      pback_auto = strcmp(arg[iarg + 1], "auto") == 0;
+      pback = pback_auto ? 0.0 : utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "beta_max") == 0) {
       beta_max = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (beta_max < 1.0)
@@ -901,6 +943,7 @@ void PairSDPDQuintic::write_restart_settings(FILE *fp)
   fwrite(&mix_flag, sizeof(int), 1, fp);
   fwrite(&extrapolation, sizeof(int), 1, fp);
   fwrite(&isotropic, sizeof(int), 1, fp);
+  fwrite(&pback_auto, sizeof(int), 1, fp);
 }
 
 void PairSDPDQuintic::read_restart_settings(FILE *fp)
@@ -917,6 +960,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &extrapolation, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &isotropic, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &pback_auto, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&temperature, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&viscosity, 1, MPI_DOUBLE, 0, world);
@@ -928,6 +972,7 @@ void PairSDPDQuintic::read_restart_settings(FILE *fp)
   MPI_Bcast(&bb, 1, MPI_INT, 0, world);
   MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&extrapolation, 1, MPI_INT, 0, world);
+  MPI_Bcast(&pback_auto, 1, MPI_INT, 0, world);
   MPI_Bcast(&isotropic, 1, MPI_INT, 0, world);
 }
 
@@ -1011,7 +1056,7 @@ void *PairSDPDQuintic::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "viscosity") == 0) return (void *) &viscosity;
   if (strcmp(name, "temperature") == 0) return (void *) &temperature;
-  if (strcmp(name, "pb") == 0) return (void *) &pback;
+  if (strcmp(name, "pb") == 0) return (void *) (pback_auto ? &pback_now : &pback);
   if (strcmp(name, "viscous_form") == 0) return (void *) &viscous_form;
   if (strcmp(name, "isotropic") == 0) return (void *) &isotropic;
   if (strcmp(name, "beta_max") == 0) return (void *) &beta_max;

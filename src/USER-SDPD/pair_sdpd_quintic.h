@@ -62,6 +62,8 @@ class PairSDPDQuintic : public Pair {
   int seed;
   int viscous_form;
   double pback;          // background pressure pb
+  int pback_auto;        // pb auto: pb set every step so that the fluid's mean pressure is 0
+  double pback_now;      // pb auto: the value of this step
   int check_every;       // steps between acceleration time-step checks (0 = off)
   double beta_max;       // cap of the no-slip velocity extrapolation (Morris et al.)
   int bb;                // boundary particles of different solids interact (BB model)
@@ -134,6 +136,7 @@ class PairSDPDQuintic : public Pair {
   [[noreturn]] void same_position_error(int i, int j);
   void add_pair_moments(int i, int first, int last);
   void build_solid_list();
+  double mean_fluid_pressure();
   void update_isotropy_coefficients();
   void update_eos_terms(int nall);
   template <int FORM, int THERMAL, int SOLIDS, int ISO> void compute_forces();
