@@ -69,11 +69,11 @@ const char cite_sdpd_quintic[] =
 /* ---------------------------------------------------------------------- */
 
 PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
-    Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0), pback_auto(0), pback_now(0.0),
-    check_every(100), beta_max(1.5), bb(0), extrapolation(SDPD::EXTRAPOLATE_RIGID),
-    uniform_kernel(false), isotropic(0), solids(nullptr), solid(nullptr), bdata(nullptr),
-    rho0(nullptr), soundspeed(nullptr), eos_set(nullptr), cut(nullptr),
-    nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
+    Pair(lmp), temperature(0.0), viscosity(0.0), seed(0), viscous_form(VISCOUS_B), pback(0.0),
+    pback_auto(0), pback_now(0.0), check_every(100), beta_max(1.5), bb(0),
+    extrapolation(SDPD::EXTRAPOLATE_RIGID), uniform_kernel(false), isotropic(0), solids(nullptr),
+    solid(nullptr), bdata(nullptr), rho0(nullptr), soundspeed(nullptr), eos_set(nullptr),
+    cut(nullptr), nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
     invd2(nullptr), fcheck(nullptr), moments(nullptr), isocoef(nullptr), solid_list_step(-1),
     selfdens(nullptr), comm_mode(COMM_DENSITY), dt_warned(0)
 {
@@ -466,7 +466,7 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
     if (SOLIDS) {
       const int nfb = npairs - nplain;
       if ((int) fb_beta.size() < nfb)
-        for (auto *v : {&fb_a, &fb_g1, &fb_g2, &fb_beta}) v->resize(nfb);
+        for (auto *scratch : {&fb_a, &fb_g1, &fb_g2, &fb_beta}) scratch->resize(nfb);
       const double sgn = solid[i] < 0 ? 1.0 : -1.0;
       for (int k = 0; k < nfb; k++) {
         const int j = pj[first + nplain + k];
@@ -477,7 +477,8 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
         fb_g1[k] = g[1];
         fb_g2[k] = g[2];
       }
-      SDPD::noslip_beta_batch(fb_a.data(), fb_g1.data(), fb_g2.data(), nfb, beta_max, fb_beta.data());
+      SDPD::noslip_beta_batch(fb_a.data(), fb_g1.data(), fb_g2.data(), nfb, beta_max,
+                              fb_beta.data());
     }
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
 

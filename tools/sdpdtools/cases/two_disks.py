@@ -69,6 +69,9 @@ TRAJECTORIES = {"closed": ((0.0, 2.1), 14.0), "open": ((-6.0, 0.9), 15.0)}
 # the closed orbit at dx = 0.1: a 12 x 12 box at 4x the shear rate (Re = 0.05)
 # to afford it (the 10 x 10 and 20 x 20 boxes at dx = 0.2 differ by ~0.05 a)
 FINE = dict(offset=(0.0, 2.1), nstrain=14.0, box=12.0, dx=0.1, gammadot=4 * GAMMADOT)
+# the full runs (session 10): the fluid first relaxes for 8 time units around
+# the held disks at rest, and the pair keeps the fluid's mean pressure at zero
+SETUP = dict(relax=8.0, pb="auto")
 
 
 def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1,
@@ -157,8 +160,9 @@ def full(work, v, runs=None):
     runs = runs or {}
     out_dir = results_dir(NAME)
     fig, ax = plt.subplots(figsize=(7.0, 4.6))
-    cases = [(name, dict(offset=o, nstrain=n), "dx = 0.2, box 20") for name, (o, n) in TRAJECTORIES.items()]
-    cases.append(("closed_dx0.1", FINE, "dx = 0.1, box 12"))
+    cases = [(name, dict(offset=o, nstrain=n, **SETUP), "dx = 0.2, box 20")
+             for name, (o, n) in TRAJECTORIES.items()]
+    cases.append(("closed_dx0.1", dict(FINE, **SETUP), "dx = 0.1, box 12"))
     for name, kw, label in cases:
         if name in runs:
             strain, r_sim = read_centres(runs[name])
