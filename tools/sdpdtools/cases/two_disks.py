@@ -44,6 +44,28 @@ ends at y_rel = 1.03 a (+20 %, was +9.7 %), 0.262 a from Stokes'. dx = 0.1 (12 x
 finer run does not confirm the dx = 0.2 improvement - the 12-wide box (vs 20)
 may matter more than thought. ~65 min for the three runs on one core.
 
+Session 10 (results/held_disks.txt, results/variants.txt): two artifacts of
+the start and of the pressure level, not of the hydrodynamics, were in all the
+runs above. (1) With pb 0 the fluid's mean pressure is about -8, and it acts
+unbalanced on disks closer than ~dx (no fluid particle in the gap): two disks
+held at a gap of 0.1 a repel each other with a force of ~5 (5 eta gammadot a).
+(2) The data file's lattice pulls disks 0.1 a apart together with up to ~120
+during the first few time units. The full runs now relax the fluid around the
+held disks for 8 time units at rest and use pb auto (SETUP): the closed orbit
+then follows Stokes' to 0.003-0.08 a in |r| up to strain 5.5 (pb 0 without
+relax: 0.02-0.17 a), but does not close: near x_rel = 2.9 a, y_rel stays at
+0.15-0.25 a and the disks drift apart (largest distance from the path 0.98 a).
+pb 8 (mean pressure ~0) without relax: the early attraction brings the disks to
+a gap of 0.08 and they stay close (largest |r| 2.19 a). So the crossing near
+x_rel 2.83 a of session 7 came from the two artifacts partly cancelling. The
+open trajectory with SETUP: path 0.23 a, final y_rel +15.7 % (was 0.26 a,
++20 %); it still passes the other disk closer than Stokes'. Why the closed orbit
+opens is not known: candidates are the walls at 10 a (in a 10 x 10 box the orbit
+opens even with pb 0), the periodic images at 20 a, Re = 0.0125, or the SPH
+interaction at gaps ~r_c where the orbit turns (a 16 x 16 box with SETUP was
+started to see the trend, see results/README.md). closed_dx0.1 is session 7's run
+(pb 0, no relax), not rerun.
+
 Checks: the closed orbit crosses the line of the walls' motion (y_rel = 0)
 at the reference's x_rel, and the strain of the crossing; the open
 trajectory leaves with the reference's final offset y_rel (5 %); for both
