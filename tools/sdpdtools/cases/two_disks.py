@@ -52,8 +52,8 @@ held at a gap of 0.1 a repel each other with a force of ~5 (5 eta gammadot a).
 (2) The data file's lattice pulls disks 0.1 a apart together with up to ~120
 during the first few time units. The full runs now relax the fluid around the
 held disks for 8 time units at rest and use pb auto (SETUP): the closed orbit
-then follows Stokes' to 0.003-0.08 a in |r| up to strain 5.5 (pb 0 without
-relax: 0.02-0.17 a), but does not close: near x_rel = 2.9 a, y_rel stays at
+then follows Stokes' to within 0.09 a in |r| up to strain 5.5 (pb 0 without
+relax: up to 0.19 a), but does not close: near x_rel = 2.9 a, y_rel stays at
 0.15-0.25 a and the disks drift apart (largest distance from the path 0.98 a).
 pb 8 (mean pressure ~0) without relax: the early attraction brings the disks to
 a gap of 0.08 and they stay close (largest |r| 2.19 a). So the crossing near
@@ -62,8 +62,8 @@ open trajectory with SETUP: path 0.23 a, final y_rel +15.7 % (was 0.26 a,
 +20 %); it still passes the other disk closer than Stokes'. Why the closed orbit
 opens is not known: candidates are the walls at 10 a (in a 10 x 10 box the orbit
 opens even with pb 0), the periodic images at 20 a, Re = 0.0125, or the SPH
-interaction at gaps ~r_c where the orbit turns (a 16 x 16 box with SETUP was
-started to see the trend, see results/README.md). closed_dx0.1 is session 7's run
+interaction at gaps ~r_c where the orbit turns (a 16 x 16 box with SETUP:
+see the end of results/variants.txt). closed_dx0.1 is session 7's run
 (pb 0, no relax), not rerun.
 
 Checks: the closed orbit crosses the line of the walls' motion (y_rel = 0)
