@@ -145,6 +145,13 @@ def msd(x, maxlag):
 def block_diffusion(t, x, dim, lo, hi):
     """D = slope of the MSD over lags lo..hi / (2 dim): mean and standard error
     over BLOCKS contiguous blocks, and the MSD of the whole run."""
+    ds, lags, m = block_slopes(t, x, dim, lo, hi)
+    return ds.mean(), ds.std(ddof=1) / math.sqrt(BLOCKS), lags, m
+
+
+def block_slopes(t, x, dim, lo, hi):
+    """D of each of BLOCKS contiguous blocks (the MSD slope over lags lo..hi
+    / (2 dim)), the lags and the MSD of the whole run."""
     dt = t[1] - t[0]
     maxlag = int(math.ceil(hi / dt)) + 1
     lags = np.arange(maxlag) * dt
@@ -156,8 +163,7 @@ def block_diffusion(t, x, dim, lo, hi):
     for b in range(BLOCKS):
         m = msd(x[b * size:(b + 1) * size], maxlag)
         ds.append(np.polyfit(lags[keep], m[keep], 1)[0] / (2 * dim))
-    ds = np.array(ds)
-    return ds.mean(), ds.std(ddof=1) / math.sqrt(BLOCKS), lags, msd(x, maxlag)
+    return np.array(ds), lags, msd(x, maxlag)
 
 
 def analyse(tr):

@@ -37,20 +37,25 @@ import subprocess
 import numpy as np
 
 from ..lammps import TOP, data_atoms, run, read_rows
-from .brownian import BLOCKS, FIT, SCRIPT, finished_run
+from ..report import results_dir, save_png
+from . import drag3d
+from .brownian import BLOCKS, FIT, SCRIPT, block_slopes, finished_run
 
 NAME = "brownian3d"
 SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia, D vs Zick & Homsy's drag"
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
-L, NU, KT = 3.5, 20.0, 1.0
+L, NU, KT = 3.0, 20.0, 1.0
 CELLS = 12                               # bcc cells per side
+# the cap of the no-slip extrapolation: at a/dx = 5 the default 1.5 leaves the
+# T = 0 drag 16 % below Zick & Homsy's, 10 only 2 %
+BETA_MAX = 10.0
 DX = L / (CELLS * 2.0 ** (1.0 / 3.0))
 SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
 # full runs: independent seeds of TEND time units each, one per core
 SEEDS = (2468, 1357)
-TEND = 84.0
+TEND = 64.0
 
 
 def tracers(atoms, centre):
@@ -62,7 +67,7 @@ def tracers(atoms, centre):
     return [int(ids[outer][np.argmax(r[outer, k] / norm[outer])]) for k in range(3)]
 
 
-def simulate(work, tend, seed, nprocs=1):
+def simulate(work, tend, seed, nprocs=1, teq=1.0):
     """Run (or reuse the finished run in work with the same tend) and read it."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.sphere")
@@ -75,7 +80,7 @@ def simulate(work, tend, seed, nprocs=1):
     nfluid = sum(w[2] == "1" for w in atoms)
     if not finished_run(work, tend):
         run(SCRIPT, work, dict(data=data, dim=3, L=L, dx=DX, nu=NU, T=KT, tracer=t1, tracer2=t2, tracer3=t3,
-                             tend=tend, seed=seed), nprocs=nprocs)
+                             tend=tend, seed=seed, teq=teq, beta_max=BETA_MAX), nprocs=nprocs)
     return trajectory(os.path.join(work, "trajectory.dat"), nfluid * DX ** 3 + SPHERE)
 
 
@@ -99,3 +104,124 @@ def trajectory(path, total_mass):
     dt = np.diff(t)[:, None]
     phi = np.concatenate((np.zeros((1, 3)), np.cumsum(0.5 * (omega[1:] + omega[:-1]) * dt, axis=0)))
     return dict(t=t, x=x, v=v, omega=omega, phi=phi, total_mass=total_mass)
+
+
+def block_means(values):
+    """the means of BLOCKS contiguous blocks of values"""
+    return np.array([b.mean() for b in np.array_split(values, BLOCKS)])
+
+
+def analyse(runs, diffusion=True):
+    """Block values of every run pooled: {name: (mean, standard error)} for
+    <V_x^2>, <omega_x^2> and (diffusion) D, D_r; the velocities, lags."""
+    lo, hi = FIT[0] * TAU, FIT[1] * TAU
+    blocks = {"v2": [], "w2": []}
+    if diffusion:
+        blocks.update(D=[], Dr=[])
+    lags = None
+    for tr in runs:
+        if diffusion:
+            ds, lags, _ = block_slopes(tr["t"], tr["x"], 3, lo, hi)
+            drs, _, _ = block_slopes(tr["t"], tr["phi"], 3, lo, hi)
+            blocks["D"] += list(ds)
+            blocks["Dr"] += list(drs)
+        blocks["v2"] += list(block_means(np.mean(tr["v"] ** 2, axis=1)))
+        blocks["w2"] += list(block_means(np.mean(tr["omega"] ** 2, axis=1)))
+    res = {k: (np.mean(b), np.std(b, ddof=1) / math.sqrt(len(b))) for k, b in blocks.items()}
+    v = np.concatenate([tr["v"] for tr in runs])
+    res.update(kurt=np.mean(v ** 4) / np.mean(v ** 2) ** 2, v=v, lags=lags, total_mass=runs[0]["total_mass"],
+               time=sum(tr["t"][-1] - tr["t"][0] for tr in runs))
+    return res
+
+
+def references(total_mass):
+    """Equipartition with the full sphere, Zick & Homsy's D, unbounded D_r"""
+    return dict(v2=KT * (1 / SPHERE - 1 / total_mass), w2=KT / (0.4 * SPHERE),
+                D=KT / (NU * drag3d.reference(C)), Dr_free=KT / (8 * math.pi * NU))
+
+
+PER_SIDE = 15      # drag3d's per_side for the bcc lattice of CELLS cells
+
+
+def einstein(work):
+    """kB T/(eta K_dx), K_dx the drag of a fixed sphere in the same cell at the
+    same dx and extrapolation cap (drag3d's T = 0 run)"""
+    K, K_before, a_dx = drag3d.drag(work, C, PER_SIDE, beta_max=BETA_MAX)
+    assert abs(a_dx - 1 / DX) < 1e-9 * a_dx, "drag3d's lattice differs from this case's"
+    return KT / (NU * K), K, K_before
+
+
+def check_equipartition(v, case, res, ref, limits):
+    for key, what in (("v2", "<V_x^2>, Maxwell-Boltzmann with the full sphere mass"),
+                      ("w2", "<omega_x^2>, equipartition with the full sphere inertia 2/5 M a^2")):
+        mean, se = res[key]
+        v.check(case, mean, ref[key], limits[key], fmt=".5g", what=f"{what} (+- {100 * se / mean:.2g}%)")
+
+
+def quick(work, v):
+    """One seed, QUICK_TIME time units after 0.3 of equilibration (~2 min):
+    equipartition of the sphere's translation and rotation, limits of about 3
+    block errors."""
+    res = analyse([simulate(os.path.join(work, "quick"), QUICK_TIME, SEEDS[0], teq=0.3)], diffusion=False)
+    check_equipartition(v, NAME + "-quick", res, references(res["total_mass"]), QUICK_LIMITS)
+
+
+QUICK_TIME = 1.5
+QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors of 4-6 % each in 1.5 time units
+
+
+def full(work, v, seeds=SEEDS, tend=TEND):
+    """One run per seed (one core each, ~95 min), a T = 0 drag run; PASS/FAIL as
+    the module's doc says; results/ gets summary, brownian3d.dat and a plot."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    runs = [simulate(os.path.join(work, f"seed{seed}"), tend, seed) for seed in seeds]
+    res = analyse(runs)
+    ref = references(res["total_mass"])
+    D_dx, K_dx, K_before = einstein(os.path.join(work, "drag"))
+    case = f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau)"
+    check_equipartition(v, case, res, ref, dict(v2=3.0, w2=3.0))
+    D, D_se = res["D"]
+    v.check(case, D, ref["D"], 3.0, fmt=".5g",
+            what=f"D (+- {100 * D_se / D:.2g}%) vs kB T/(6 pi eta a lambda), lambda of Zick & Homsy at C = {C:.4f}")
+    v.check_abs(case, D_se / D, 0.03, what="relative standard error of D (validation: below 3 %)")
+    v.check(case, D, D_dx, 300 * D_se / D, fmt=".5g",
+            what=f"D vs the Einstein relation with this model's drag, kB T/(eta K_dx), K_dx/K_ZH = "
+                 f"{K_dx / drag3d.reference(C):.4f} (a/dx = {1 / DX:.2f}), limit 3 standard errors")
+    Dr, Dr_se = res["Dr"]
+    print(f"{case}: kurtosis of V {res['kurt']:.3f} (Gaussian 3); D_r {Dr:.5g} +- {Dr_se:.2g}, unbounded "
+          f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information); drag run steady: K_dx {K_dx:.5g}, "
+          f"quarter before {K_before:.5g}", flush=True)
+    out_dir = results_dir(NAME)
+    with open(os.path.join(out_dir, "brownian3d.dat"), "w") as f:
+        f.write(f"# L {L:g} C {C:.5f} dx {DX:.6g} nu {NU:g} kT {KT:g}; runs {len(seeds)} x {tend:g} time units, "
+                f"tau = {TAU:.5g}\n# quantity  measured  standard_error  reference\n")
+        for key, refval in (("D", ref["D"]), ("Dr", ref["Dr_free"]), ("v2", ref["v2"]), ("w2", ref["w2"])):
+            f.write(f"{key} {res[key][0]:.6g} {res[key][1]:.3g} {refval:.6g}\n")
+        f.write(f"D_einstein_Kdx {D_dx:.6g} 0 {D_dx:.6g}\nkurtosis {res['kurt']:.4f} 0 3\n")
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    lo, hi = FIT[0] * TAU, FIT[1] * TAU
+    for i, tr in enumerate(runs):
+        _, lags, m = block_slopes(tr["t"], tr["x"], 3, lo, hi)
+        _, _, mr = block_slopes(tr["t"], tr["phi"], 3, lo, hi)
+        axes[0].plot(lags / TAU, m / 6, label=f"seed {seeds[i]}")
+        axes[1].plot(lags / TAU, mr / 6, label=f"seed {seeds[i]}")
+    lags = res["lags"]
+    axes[0].plot(lags / TAU, ref["D"] * lags, "k--", label="kB T t/(6 pi eta a lambda), Zick & Homsy")
+    axes[0].plot(lags / TAU, D_dx * lags, "k:", label="kB T t/(eta K_dx)")
+    axes[1].plot(lags / TAU, ref["Dr_free"] * lags, "k:", label="kB T t/(8 pi eta a^3), unbounded")
+    for ax, ylabel in zip(axes[:2], ("MSD / 6", "rotation-vector MSD / 6")):
+        ax.axvspan(FIT[0], FIT[1], color="0.9")
+        ax.set_xlabel("t / tau, tau = L^2/(4 pi^2 nu)")
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=8)
+    s = math.sqrt(ref["v2"])
+    hist, edges = np.histogram(res["v"].ravel() / s, bins=60, range=(-4.5, 4.5), density=True)
+    axes[2].semilogy(0.5 * (edges[1:] + edges[:-1]), hist, ".", label="V_x, V_y, V_z")
+    g = np.linspace(-4.5, 4.5, 200)
+    axes[2].semilogy(g, np.exp(-g * g / 2) / math.sqrt(2 * math.pi), "k-", label="Maxwell-Boltzmann, mass M")
+    axes[2].set_ylim(1e-5, 1)
+    axes[2].set_xlabel("V / sqrt(kB T (1/M - 1/M_total))")
+    axes[2].legend(fontsize=8)
+    save_png(fig, os.path.join(out_dir, "brownian3d.png"))

@@ -123,9 +123,9 @@ def settle_time(C, L):
     return 6.0 * (L ** 3 - SPHERE) / series(C) + L * L / (2 * math.pi ** 2) + 26.0
 
 
-def run_dir(work, C, per_side, fluid=FLUID, relax=RELAX):
+def run_dir(work, C, per_side, fluid=FLUID, relax=RELAX, beta_max=None):
     return os.path.join(work, f"C{C:g}_n{per_side}" + ("" if fluid == "cubic" else "_" + fluid)
-                        + (f"_relax{relax:g}" if relax else ""))
+                        + (f"_relax{relax:g}" if relax else "") + (f"_beta{beta_max:g}" if beta_max else ""))
 
 
 def body_force(C, L):
@@ -133,15 +133,17 @@ def body_force(C, L):
     return 0.01 * series(C) / (L ** 3 - SPHERE)
 
 
-def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX):
+def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX, beta_max=None):
     """F/(eta V) over the last quarter and the quarter before, and a/dx; tend
-    (default settle_time) lengthens a run whose last quarters still drift."""
-    wd = run_dir(work, C, per_side, fluid, relax)
+    (default settle_time) lengthens a run whose last quarters still drift;
+    beta_max replaces the input's cap of the extrapolation (10)."""
+    wd = run_dir(work, C, per_side, fluid, relax, beta_max)
     L, dx, data = setup(wd, C, per_side, fluid)
     if tend is None:
         tend = settle_time(C, L)
+    cap = {} if beta_max is None else dict(beta_max=beta_max)
     run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=body_force(C, L), tend=tend,
-                         pb=BACKGROUND_PRESSURE, relax=relax))
+                         pb=BACKGROUND_PRESSURE, relax=relax, **cap))
     return measured(wd, C, dx)
 
 
