@@ -167,7 +167,7 @@ def quick(work, v):
 
 
 QUICK_TIME = 1.5
-QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors of 4-6 % each in 1.5 time units
+QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors 3-6 % in 1.5 time units
 
 
 def full(work, v, seeds=SEEDS, tend=TEND):
