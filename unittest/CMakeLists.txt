@@ -244,7 +244,7 @@ add_test(NAME fix:general-shape
                  ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/general-shape)
 set_tests_properties(fix:general-shape PROPERTIES PASS_REGULAR_EXPRESSION "general shape: .* \\(PASS\\)")
 sdpd_fix_error_test(general-property "molecule shape general d2_nosuch wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
-  "ERROR: Fix rigid/noslip-boundary: surface property d2_nosuch is not a per-atom floating-point array with 6 columns")
+  "ERROR: Fix rigid/noslip-boundary: surface property d2_nosuch is not a per-atom floating-point array with 6 or 7 columns")
 
 # ---- pair sdpd/quintic pb auto: no spurious force between nearly touching solids at rest
 add_test(NAME pair:pb-auto

@@ -14,6 +14,7 @@ void disk_record(double a, const double rb[3], const double V[3], double W, doub
   for (int c = 0; c < B_NCOL; c++) rec[c] = 0.0;
   for (int d = 0; d < 3; d++) {
     rec[B_CENTER + d] = -rb[d];    // R - r_b
+    rec[B_CURVE + d] = -rb[d];     // its own centre of curvature
     rec[B_VEL + d] = V[d];
   }
   rec[B_RADIUS] = a;
@@ -113,4 +114,32 @@ TEST(NoslipVelocity, WallPlane)
   EXPECT_NEAR(b2, b1, 1e-14);
   for (int d = 0; d < 3; d++) EXPECT_NEAR(out1[d], out2[d], 1e-14);
   EXPECT_NEAR(out1[0], b1 * (1.0 - 0.3), 1e-14);
+}
+
+// a general shape whose surface near b is a circle of radius rho about C, off
+// the body centre R (as an ellipse's osculating circle): beta is the disk's of
+// radius rho at C, and the surface velocity is the body's rigid motion about R
+// at the point s of that circle nearest to f
+TEST(NoslipVelocity, OsculatingCircleOfAGeneralShape)
+{
+  const double rho = 0.5, C[3] = {1.2, 0.0, 0.0}, rb[3] = {1.6, 0.1, 0.0}, rf[3] = {1.85, 0.3, 0.0};
+  const double V[3] = {0.1, -0.2, 0.0}, W = 0.7;
+  double rec[B_NCOL], disk[B_NCOL];
+  disk_record(rho, rb, V, W, rec);    // body centre R = 0
+  for (int d = 0; d < 3; d++) rec[B_CURVE + d] = C[d] - rb[d];
+  const double rbC[3] = {rb[0] - C[0], rb[1] - C[1], 0.0};
+  disk_record(rho, rbC, V, W, disk);    // the same circle as a disk centred at C
+  const double del[3] = {rf[0] - rb[0], rf[1] - rb[1], 0.0}, vf[3] = {0.4, 0.2, 0.0};
+  double out[3], out_disk[3];
+  const double beta = noslip_relative_velocity(del, rec, vf, 10.0, out, EXTRAPOLATE_SURFACE);
+  const double beta_disk = noslip_relative_velocity(del, disk, vf, 10.0, out_disk, EXTRAPOLATE_SURFACE);
+  EXPECT_NEAR(beta, beta_disk, 1e-14);
+  const double dist = std::hypot(rf[0] - C[0], rf[1] - C[1]);
+  const double db = rho - ((rf[0] - C[0]) * rbC[0] + (rf[1] - C[1]) * rbC[1]) / dist;    // rho + (C - r_b).n
+  EXPECT_NEAR(beta, 1.0 + db / (dist - rho), 1e-12);
+  // s on the circle towards f; u(s) = V + W z x (s - R), R = 0
+  const double s[2] = {C[0] + rho * (rf[0] - C[0]) / dist, C[1] + rho * (rf[1] - C[1]) / dist};
+  const double us[2] = {V[0] - W * s[1], V[1] + W * s[0]};
+  EXPECT_NEAR(out[0], beta * (vf[0] - us[0]), 1e-12);
+  EXPECT_NEAR(out[1], beta * (vf[1] - us[1]), 1e-12);
 }

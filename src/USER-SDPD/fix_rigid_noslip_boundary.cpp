@@ -162,9 +162,11 @@ FixRigidNoslipBoundary::FixRigidNoslipBoundary(LAMMPS *lmp, int narg, char **arg
   if (!surface_property.empty()) {
     int flag, cols;
     surface_index = atom->find_custom(surface_property.c_str(), flag, cols);
-    if (surface_index < 0 || flag != 1 || cols != 6)
+    if (surface_index < 0 || flag != 1 || (cols != 6 && cols != 7))
       error->all(FLERR, "Fix {}: surface property d2_{} is not a per-atom floating-point array "
-                 "with 6 columns (s - r and the normal)", STYLE, surface_property);
+                 "with 6 or 7 columns (s - r, the normal, optionally the radius of curvature)",
+                 STYLE, surface_property);
+    surface_curvature = cols == 7;
   }
   comm_forward = 1 + B_NCOL;
   body_radius.assign(nbody, -1.0);
@@ -444,11 +446,19 @@ void FixRigidNoslipBoundary::fill_boundary_data()
       b[B_OMEGA + d] = omega[ib][d];
     }
     b[B_RADIUS] = body_radius[ib];
+    for (int d = 0; d < 3; d++) b[B_CURVE + d] = b[B_CENTER + d];
     if (surface_index >= 0 && !is_wall[ib]) {
-      // general shape: the tangent plane at the particle's nearest surface point
+      // general shape: the osculating circle/sphere at the particle's nearest
+      // surface point s where a radius of curvature is given, else the tangent
+      // plane there (which puts fluid particles beside s too close to the
+      // surface: the drag on a sphere of radius 4.7 dx is 10 % high, 3D)
       const double *sv = atom->darray[surface_index][i];
-      b[B_RADIUS] = -1.0;
-      for (int d = 0; d < 3; d++) b[B_NORMAL + d] = sv[3 + d];
+      const double rho = surface_curvature ? sv[6] : 0.0;
+      b[B_RADIUS] = rho > 0.0 ? rho : -1.0;
+      for (int d = 0; d < 3; d++) {
+        b[B_NORMAL + d] = sv[3 + d];
+        b[B_CURVE + d] = sv[d] - rho * sv[3 + d];
+      }
       b[B_DEPTH] = MathExtra::dot3(sv, sv + 3);
     } else if (is_wall[ib]) {
       const double *n = &plane[6 * ib], *off = &plane[6 * ib + 3];

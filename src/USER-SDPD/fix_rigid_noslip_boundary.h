@@ -107,6 +107,7 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   BodyStage *stage;
 
   int surface_index;                        // custom array of the general-shape surface data
+  bool surface_curvature = false;           // its 7th column: the radius of curvature at s
   std::vector<double> frame_prev;           // per body, 9: ex ey ez at the last surface update
 
   void compute_forces_and_torques() override;

@@ -17,12 +17,13 @@ namespace SDPD {
 // columns of a boundary particle's record
 enum BoundaryColumn {
   B_CENTER = 0,    // 3: body centre R minus the particle position r_b
-  B_RADIUS = 3,    // disk/sphere radius a; < 0 for a plane
+  B_RADIUS = 3,    // radius of curvature a of the surface (disk/sphere radius); < 0 for a plane
   B_NORMAL = 4,    // 3: plane: unit normal out of the solid
   B_DEPTH = 7,     // plane: distance d_b of r_b below the surface
   B_VEL = 8,       // 3: body velocity V
   B_OMEGA = 11,    // 3: body angular velocity Omega
-  B_NCOL = 14
+  B_CURVE = 14,    // 3: centre of curvature C minus r_b (a disk/sphere's: C = R)
+  B_NCOL = 17
 };
 
 // How the boundary particle's artificial velocity v_b is extrapolated from
@@ -47,17 +48,18 @@ enum Extrapolation { EXTRAPOLATE_RIGID = 0, EXTRAPOLATE_SURFACE = 1 };
 // pair style can take the costly middle one (square root, division) for all
 // fluid-boundary pairs of a particle in one vectorised batch.
 // 1. The pair's geometry g = (a, g1, g2), del_fb = r_f - r_b: for a disk or
-//    sphere of radius a, g1 = |r_f - R|^2 and g2 = (R - r_b).(r_f - R); for a
-//    plane (a <= 0; also the tangent plane of a general shape) g1 = d_f and
-//    g2 = d_b.
+//    sphere of radius a (or the osculating circle/sphere of a general shape,
+//    centre C), g1 = |r_f - C|^2 and g2 = (C - r_b).(r_f - C); for a plane
+//    (a <= 0; also the tangent plane of a general shape without curvature)
+//    g1 = d_f and g2 = d_b.
 inline void noslip_geometry(const double del_fb[3], const double *b, double g[3])
 {
   g[0] = b[B_RADIUS];
   if (g[0] > 0.0) {
-    const double rel[3] = {del_fb[0] - b[B_CENTER], del_fb[1] - b[B_CENTER + 1],
-                           del_fb[2] - b[B_CENTER + 2]};    // r_f - R
+    const double *c = b + B_CURVE;
+    const double rel[3] = {del_fb[0] - c[0], del_fb[1] - c[1], del_fb[2] - c[2]};    // r_f - C
     g[1] = rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2];
-    g[2] = b[B_CENTER] * rel[0] + b[B_CENTER + 1] * rel[1] + b[B_CENTER + 2] * rel[2];
+    g[2] = c[0] * rel[0] + c[1] * rel[1] + c[2] * rel[2];
   } else {
     const double *n = b + B_NORMAL;
     g[2] = b[B_DEPTH];
@@ -66,9 +68,9 @@ inline void noslip_geometry(const double del_fb[3], const double *b, double g[3]
 }
 
 // 2. beta from the geometry, capped at beta_max (also when f is inside the
-//    solid, d_f <= 0). For the disk/sphere d_b = a + (R - r_b).n and
-//    d_f = |r_f - R| - a with n = (r_f - R)/|r_f - R|: both are taken times
-//    |r_f - R|, so one division. Branch-free (it is the body of the batch).
+//    solid, d_f <= 0). For the disk/sphere d_b = a + (C - r_b).n and
+//    d_f = |r_f - C| - a with n = (r_f - C)/|r_f - C|: both are taken times
+//    |r_f - C|, so one division. Branch-free (it is the body of the batch).
 inline double noslip_beta(double a, double g1, double g2, double beta_max)
 {
   const bool round = a > 0.0;
@@ -103,12 +105,14 @@ inline void noslip_velocity(const double del_fb[3], const double *b, const doubl
     u[2] = V[2] + W[0] * arm[1] - W[1] * arm[0];
   };
   if (mode == EXTRAPOLATE_SURFACE) {
-    // s - R = (r_f - R) - d_f n: a (r_f - R)/|r_f - R| for the disk/sphere
+    // s - R = (r_f - R) - d_f n: (C - R) + a (r_f - C)/|r_f - C| on a circle/sphere
     double sR[3];
     if (b[B_RADIUS] > 0.0) {
-      const double dist = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
+      const double *c = b + B_CURVE;
+      const double relc[3] = {del_fb[0] - c[0], del_fb[1] - c[1], del_fb[2] - c[2]};
+      const double dist = std::sqrt(relc[0] * relc[0] + relc[1] * relc[1] + relc[2] * relc[2]);
       const double scale = dist > 0.0 ? b[B_RADIUS] / dist : 0.0;
-      for (int d = 0; d < 3; d++) sR[d] = scale * rel[d];
+      for (int d = 0; d < 3; d++) sR[d] = c[d] - b[B_CENTER + d] + scale * relc[d];
     } else {
       const double *n = b + B_NORMAL;
       const double df = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - b[B_DEPTH];

@@ -26,7 +26,9 @@ particle): the spacing is about the smaller of a/6 and a sixth of the narrowest
 gap L - 2a (validation.md asks for ~15 across it, which at C = 0.3 would be 0.7
 million particles); with the bcc fluid, per_side sets the spacing of the bcc
 lattice of the nearest whole number of cells. The quick form (C = 0.1,
-a/dx = 4.7) is a coarse check with a 10 % limit.
+a/dx = 4.7) is a coarse check with a 10 % limit, and it compares the same
+sphere described as a general shape (each boundary particle's nearest surface
+point and normal from the data file) with the exact sphere, 1 %.
 """
 import math
 import os
@@ -99,7 +101,7 @@ def spacing(L, per_side, fluid):
     return L / (cells * 2.0 ** (1.0 / 3.0))
 
 
-def setup(work, C, per_side, fluid=FLUID):
+def setup(work, C, per_side, fluid=FLUID, surface=None):
     L = box_side(C)
     dx = spacing(L, per_side, fluid)
     os.makedirs(work, exist_ok=True)
@@ -107,7 +109,8 @@ def setup(work, C, per_side, fluid=FLUID):
     # the input's h = 1.33 dx, r_c = 3 h: the boundary layer must reach 4 dx
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "3", "--box", repr(L), repr(L), repr(L),
                     "--dx", repr(dx), "--rc", repr(4.0 * dx), "--radius", "1", "--count", "1",
-                    "--lattice", "--fluid", fluid, "-o", data], check=True, capture_output=True)
+                    "--lattice", "--fluid", fluid, "-o", data] + ([surface] if surface else []),
+                   check=True, capture_output=True)
     return L, dx, data
 
 
@@ -123,9 +126,10 @@ def settle_time(C, L):
     return 6.0 * (L ** 3 - SPHERE) / series(C) + L * L / (2 * math.pi ** 2) + 26.0
 
 
-def run_dir(work, C, per_side, fluid=FLUID, relax=RELAX, beta_max=None):
+def run_dir(work, C, per_side, fluid=FLUID, relax=RELAX, beta_max=None, shape="sphere"):
     return os.path.join(work, f"C{C:g}_n{per_side}" + ("" if fluid == "cubic" else "_" + fluid)
-                        + (f"_relax{relax:g}" if relax else "") + (f"_beta{beta_max:g}" if beta_max else ""))
+                        + (f"_relax{relax:g}" if relax else "") + (f"_beta{beta_max:g}" if beta_max else "")
+                        + ("" if shape == "sphere" else "_" + shape))
 
 
 def body_force(C, L):
@@ -133,17 +137,21 @@ def body_force(C, L):
     return 0.01 * series(C) / (L ** 3 - SPHERE)
 
 
-def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX, beta_max=None):
+def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX, beta_max=None, shape="sphere"):
     """F/(eta V) over the last quarter and the quarter before, and a/dx; tend
     (default settle_time) lengthens a run whose last quarters still drift;
-    beta_max replaces the input's cap of the extrapolation (10)."""
-    wd = run_dir(work, C, per_side, fluid, relax, beta_max)
-    L, dx, data = setup(wd, C, per_side, fluid)
+    beta_max replaces the input's cap of the extrapolation (10); shape general
+    describes the sphere by its boundary particles' nearest surface points and
+    normals (the tangent plane there), curved adds the radius of curvature (the
+    osculating sphere there)."""
+    wd = run_dir(work, C, per_side, fluid, relax, beta_max, shape)
+    L, dx, data = setup(wd, C, per_side, fluid, surface={"general": "--surface", "curved": "--curvature"}.get(shape))
     if tend is None:
         tend = settle_time(C, L)
     cap = {} if beta_max is None else dict(beta_max=beta_max)
     run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=body_force(C, L), tend=tend,
-                         pb=BACKGROUND_PRESSURE, relax=relax, **cap))
+                         pb=BACKGROUND_PRESSURE, relax=relax, shape=shape, ncol=7 if shape == "curved" else 6,
+                         **cap))
     return measured(wd, C, dx)
 
 
@@ -163,10 +171,18 @@ def check_steady(v, case, C, K, K_before):
 
 
 def quick(work, v):
+    """C = 0.1, a/dx = 4.7: the drag (10 %, coarse) and the same sphere given as
+    a general shape with its radius of curvature (surface data from the data
+    file) against it, 1 %. With the tangent planes alone (no curvature) the
+    drag here is 10.5 % high (74.23 against 67.15): beside the nearest surface
+    point of b the plane puts f too close to the surface, beta up to its cap."""
     K, K_before, a_dx = drag(work, 0.1, 16)
     case = NAME + "-quick"
     v.check(case, K, reference(0.1), 10.0, what=f"C=0.1 F/(eta V), coarse: a/dx = {a_dx:.1f}")
     check_steady(v, case, 0.1, K, K_before)
+    K_general, _, _ = drag(work, 0.1, 16, shape="curved")
+    v.check(case, K_general, K, 1.0, what="C=0.1 F/(eta V), sphere given as shape general with its curvature, "
+            "against shape sphere")
 
 
 # (C, particles per side, run length): a sixth of the gap or of the radius, at the
