@@ -259,9 +259,6 @@ def full(work, v, runs=RUNS):
     for dx, tend, res, ref in results:
         axes[0].plot(res["lags"], res["msd"] / 4, label=f"dx = {dx:g}")
         axes[1].plot(res["lags"], res["msd_r"] / 2, label=f"dx = {dx:g}")
-        s = math.sqrt(ref["v2"])
-        hist, edges = np.histogram(res["v"].ravel() / s, bins=60, range=(-4.5, 4.5), density=True)
-        axes[2].semilogy(0.5 * (edges[1:] + edges[:-1]), hist, ".", label=f"dx = {dx:g}")
     tau = L * L / (4 * math.pi ** 2 * NU)
     lags = results[-1][2]["lags"]
     axes[0].plot(lags, results[0][3]["D_einstein"] * lags, "k:", label=f"kB T t / (eta K_dx), dx = {runs[0][0]:g}")
@@ -273,9 +270,19 @@ def full(work, v, runs=RUNS):
         ax.legend(fontsize=8)
     axes[0].set_ylabel("MSD / 4")
     axes[1].set_ylabel("angle MSD / 2")
-    g = np.linspace(-4.5, 4.5, 200)
-    axes[2].semilogy(g, np.exp(-g * g / 2) / math.sqrt(2 * math.pi), "k-", label="Maxwell-Boltzmann, mass M")
-    axes[2].set_ylim(1e-5, 1)
-    axes[2].set_xlabel("V_x / sqrt(kB T (1/M - 1/M_total))")
-    axes[2].legend(fontsize=8)
+    plot_velocity_pdf(axes[2], [(f"dx = {dx:g}", res["v"].ravel() / math.sqrt(ref["v2"]))
+                                for dx, tend, res, ref in results], "V_x / sqrt(kB T (1/M - 1/M_total))")
     save_png(fig, os.path.join(out_dir, "brownian.png"))
+
+
+def plot_velocity_pdf(ax, series, xlabel):
+    """Histograms of (label, velocities in units of their Maxwell-Boltzmann
+    width) on a log scale, with the unit Gaussian"""
+    for label, u in series:
+        hist, edges = np.histogram(u, bins=60, range=(-4.5, 4.5), density=True)
+        ax.semilogy(0.5 * (edges[1:] + edges[:-1]), hist, ".", label=label)
+    g = np.linspace(-4.5, 4.5, 200)
+    ax.semilogy(g, np.exp(-g * g / 2) / math.sqrt(2 * math.pi), "k-", label="Maxwell-Boltzmann, mass M")
+    ax.set_ylim(1e-5, 1)
+    ax.set_xlabel(xlabel)
+    ax.legend(fontsize=8)

@@ -39,7 +39,7 @@ import numpy as np
 from ..lammps import TOP, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
-from .brownian import BLOCKS, FIT, SCRIPT, block_slopes, finished_run
+from .brownian import BLOCKS, FIT, SCRIPT, block_slopes, finished_run, plot_velocity_pdf
 
 NAME = "brownian3d"
 SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia, D vs Zick & Homsy's drag"
@@ -143,11 +143,21 @@ def references(total_mass):
 PER_SIDE = 15      # drag3d's per_side for the bcc lattice of CELLS cells
 
 
+EINSTEIN_TEND = 60.0   # twice drag3d's settle time here: its last quarters then agree to 0.1 %
+
+
 def einstein(work):
     """kB T/(eta K_dx), K_dx the drag of a fixed sphere in the same cell at the
-    same dx and extrapolation cap (drag3d's T = 0 run)"""
-    K, K_before, a_dx = drag3d.drag(work, C, PER_SIDE, beta_max=BETA_MAX)
-    assert abs(a_dx - 1 / DX) < 1e-9 * a_dx, "drag3d's lattice differs from this case's"
+    same dx and extrapolation cap (drag3d's T = 0 run, ~6 min; its K and K of
+    the quarter before are kept in work/drag.txt and reused)"""
+    saved = os.path.join(work, "drag.txt")
+    if os.path.exists(saved):
+        K, K_before = (float(w) for w in open(saved).read().split())
+    else:
+        K, K_before, a_dx = drag3d.drag(work, C, PER_SIDE, tend=EINSTEIN_TEND, beta_max=BETA_MAX)
+        assert abs(a_dx - 1 / DX) < 1e-9 * a_dx, "drag3d's lattice differs from this case's"
+        with open(saved, "w") as f:
+            f.write(f"{K!r} {K_before!r}\n")
     return KT / (NU * K), K, K_before
 
 
@@ -216,12 +226,6 @@ def full(work, v, seeds=SEEDS, tend=TEND):
         ax.set_xlabel("t / tau, tau = L^2/(4 pi^2 nu)")
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=8)
-    s = math.sqrt(ref["v2"])
-    hist, edges = np.histogram(res["v"].ravel() / s, bins=60, range=(-4.5, 4.5), density=True)
-    axes[2].semilogy(0.5 * (edges[1:] + edges[:-1]), hist, ".", label="V_x, V_y, V_z")
-    g = np.linspace(-4.5, 4.5, 200)
-    axes[2].semilogy(g, np.exp(-g * g / 2) / math.sqrt(2 * math.pi), "k-", label="Maxwell-Boltzmann, mass M")
-    axes[2].set_ylim(1e-5, 1)
-    axes[2].set_xlabel("V / sqrt(kB T (1/M - 1/M_total))")
-    axes[2].legend(fontsize=8)
+    plot_velocity_pdf(axes[2], [("V_x, V_y, V_z", res["v"].ravel() / math.sqrt(ref["v2"]))],
+                      "V / sqrt(kB T (1/M - 1/M_total))")
     save_png(fig, os.path.join(out_dir, "brownian3d.png"))
