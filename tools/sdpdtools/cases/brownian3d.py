@@ -46,9 +46,12 @@ SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 L, NU, KT = 3.0, 20.0, 1.0
 CELLS = 12                               # bcc cells per side
-# the cap of the no-slip extrapolation: at a/dx = 5 the default 1.5 leaves the
-# T = 0 drag 16 % below Zick & Homsy's, 10 only 2 %
-BETA_MAX = 10.0
+# the cap of the no-slip extrapolation, the pair's default: at a/dx = 5 it leaves
+# the T = 0 drag 16 % below Zick & Homsy's (10: 1-2 %), but at T > 0 a cap of 10
+# kicks the sphere by 5-20 standard deviations about twice per time unit
+# (fluid-boundary pairs with 10 times a fluid pair's friction are beyond the
+# explicit step's stability at this dt), so D is compared with the model's drag
+BETA_MAX = 1.5
 DX = L / (CELLS * 2.0 ** (1.0 / 3.0))
 SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
@@ -143,7 +146,9 @@ def references(total_mass):
 PER_SIDE = 15      # drag3d's per_side for the bcc lattice of CELLS cells
 
 
-EINSTEIN_TEND = 60.0   # twice drag3d's settle time here: its last quarters then agree to 0.1 %
+# twice drag3d's settle time here; the drag still creeps up slowly (last quarter
+# 95.62 at t = 28, 96.85 at t = 60, its quarter before 96.21): K_dx is uncertain by ~1 %
+EINSTEIN_TEND = 60.0
 
 
 def einstein(work):
@@ -183,10 +188,16 @@ QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors 3-6 % in 1.5 time units
 def full(work, v, seeds=SEEDS, tend=TEND):
     """One run per seed (one core each, ~95 min), a T = 0 drag run; PASS/FAIL as
     the module's doc says; results/ gets summary, brownian3d.dat and a plot."""
+    runs = [simulate(os.path.join(work, f"seed{seed}"), tend, seed) for seed in seeds]
+    report(work, v, runs, seeds, tend)
+
+
+def report(work, v, runs, seeds, tend):
+    """The checks, results/brownian3d.dat and brownian3d.png from the runs'
+    trajectories (and the drag run in work/drag)"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    runs = [simulate(os.path.join(work, f"seed{seed}"), tend, seed) for seed in seeds]
     res = analyse(runs)
     ref = references(res["total_mass"])
     D_dx, K_dx, K_before = einstein(os.path.join(work, "drag"))
