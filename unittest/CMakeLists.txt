@@ -138,6 +138,11 @@ sdpd_fix_error_test(shallow-inside "molecule wall 1 plane 0 1 0 0 wall 2 plane 0
 sdpd_fix_error_test(thin-layer "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
   "WARNING: Fix rigid/noslip-boundary: boundary layer of body 1 is 0.3 thick, thinner than the cutoff 0.45"
   -var rc 0.45)
+# T > 0: the fluid-boundary friction, up to beta_max times a fluid pair's, needs dt below
+# the viscous limit 1.25e-3 over beta_max 20
+sdpd_fix_error_test(thermal-beta "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+  "WARNING: Pair style sdpd/quintic: timestep 0.0001 exceeds the viscous limit over beta_max at T > 0, 6.25e-05"
+  -var pair "sdpd/quintic 1 1 5 beta_max 20")
 
 # ---- fix rigid/noslip-boundary: momentum of fluid + disk (full-solid mass) conserved
 add_test(NAME fix:disk-momentum COMMAND lmp -log none -echo none -in ${INPUTS}/in.disk-momentum)

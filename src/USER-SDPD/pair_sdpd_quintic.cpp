@@ -660,6 +660,15 @@ void PairSDPDQuintic::setup()
     error->warning(FLERR,
                    "Pair style sdpd/quintic: timestep {} exceeds the sound (CFL) limit "
                    "0.25 h/c = {:.6g}", dt, dt_sound);
+  // a fluid-boundary pair has up to beta_max times a fluid pair's friction; at
+  // T > 0 fluid particles beside a surface then overshoot and kick the solid
+  // (beta_max 10 at 0.45 of the viscous limit: 5-20 sigma kicks of a Brownian
+  // sphere, validation case brownian3d)
+  if (solids && thermal_energy() > 0.0 && dt > dt_visc / beta_max && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style sdpd/quintic: timestep {} exceeds the viscous limit over "
+                   "beta_max at T > 0, {:.6g}: fluid-boundary friction is beta_max times a "
+                   "fluid pair's", dt, dt_visc / beta_max);
   dt_warned = 0;
 }
 

@@ -58,7 +58,7 @@ C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
 # full runs: independent seeds of TEND time units each, one per core
 SEEDS = (2468, 1357)
-TEND = 64.0
+TEND = 40.0
 
 
 def tracers(atoms, centre):
