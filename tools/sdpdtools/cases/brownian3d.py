@@ -2,12 +2,13 @@
 
 Reduced from validation.md's L = 5 to make it affordable here (a 3D step costs
 ~5 us per particle, and the cost of a run of fixed length in units of the box's
-slowest-mode time tau = L^2/(4 pi^2 nu) grows as L^5 at fixed dx): L = 3.5
-(C = 4 pi/(3 L^3) = 0.0977, where Zick & Homsy's exact drag and the series of
-validation.md agree to 0.06 %), a/dx = 4.3 (bcc fluid of 12 cells per side; the
-boundary shell, r_c = 0.92 thick, fills most of the sphere), kB T = 1, c = 15
-v_th as T1, nu = 20, where the viscous and the acoustic time step limits meet.
-Re = V_th a/nu = 0.02, Ma = V_th/c = 0.004, Sc = nu/D ~ 10^5.
+slowest-mode time tau = L^2/(4 pi^2 nu) grows as (L/dx)^5): L = 3
+(C = 4 pi/(3 L^3) = 0.155, where the series of validation.md is within 0.2 % of
+Zick & Homsy's exact drag), a/dx = 5.04 (bcc fluid of 12 cells per side; the
+boundary shell, r_c = 0.79 thick, fills most of the sphere), kB T = 1, c = 15
+v_th as T1, nu = 20, where the viscous and the acoustic time step limits meet,
+beta_max 1.5 (see BETA_MAX). Cost: ~37 time units (3200 tau) per hour per core.
+Re = V_th a/nu = 0.025, Ma = V_th/c = 0.003, Sc = nu/D ~ 3 10^4.
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
