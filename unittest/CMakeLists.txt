@@ -248,6 +248,12 @@ add_test(NAME fix:general-shape
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_general_shape.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
                  ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/general-shape)
 set_tests_properties(fix:general-shape PROPERTIES PASS_REGULAR_EXPRESSION "general shape: .* \\(PASS\\)")
+# a radius of curvature (7th surface column) below the cutoff
+add_test(NAME error:fix-curvature-below-cutoff
+         COMMAND bash -c "mkdir -p curvature && cd curvature && ${SDPD_DIR}/tools/build_suspension --dim 2 --box 6 6 --dx 0.1 --rc 0.45 --at 3 3 --curvature -o data.curv > /dev/null && $<TARGET_FILE:lmp> -log none -echo none -in ${INPUTS}/in.general-rotation -var data data.curv -var ncol 7 -var rc 1.2 -var nrun 0"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(error:fix-curvature-below-cutoff PROPERTIES PASS_REGULAR_EXPRESSION
+  "WARNING: Fix rigid/noslip-boundary: the smallest radius of curvature of the surfaces, 1, is below the cutoff 1.2")
 sdpd_fix_error_test(general-property "molecule shape general d2_nosuch wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
   "ERROR: Fix rigid/noslip-boundary: surface property d2_nosuch is not a per-atom floating-point array with 6 or 7 columns")
 

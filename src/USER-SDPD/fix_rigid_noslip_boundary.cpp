@@ -556,6 +556,7 @@ void FixRigidNoslipBoundary::check_setup()
   tagint inside_local = 0;
   bigint shallow_local = 0;
   double shallow_depth_local = 0.0;
+  double curvature_min_local = HUGE_VAL;    // smallest radius of curvature of general shapes
   for (int i = 0; i < nlocal; i++) {
     double unwrap[3];
     if (body[i] >= 0) {
@@ -564,6 +565,7 @@ void FixRigidNoslipBoundary::check_setup()
       if (surface_index >= 0 && !is_wall[body[i]]) {
         const double *sv = atom->darray[surface_index][i];
         depth = MathExtra::dot3(sv, sv + 3);
+        if (surface_curvature && sv[6] > 0.0) curvature_min_local = MIN(curvature_min_local, sv[6]);
       }
       depth_max[body[i]] = MAX(depth_max[body[i]], depth);
       depth_min[body[i]] = MIN(depth_min[body[i]], depth);
@@ -596,6 +598,12 @@ void FixRigidNoslipBoundary::check_setup()
   if (shallow && comm->me == 0)
     error->warning(FLERR, "Fix {}: {} fluid atoms lie inside solids, by at most {:.3g} (< r_c/3: "
                    "surface penetration, accepted)", STYLE, shallow, shallow_depth);
+  double curvature_min = HUGE_VAL;
+  MPI_Allreduce(&curvature_min_local, &curvature_min, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (curvature_min < cutmax && comm->me == 0)
+    error->warning(FLERR, "Fix {}: the smallest radius of curvature of the surfaces, {:.6g}, is "
+                   "below the cutoff {:.6g} (boundary layers cross, the no-slip surface is "
+                   "ill-defined)", STYLE, curvature_min, cutmax);
   MPI_Allreduce(depth_max.data(), all_max.data(), nbody, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(depth_min.data(), all_min.data(), nbody, MPI_DOUBLE, MPI_MIN, world);
   for (int ib = 0; ib < nbody; ib++) {
