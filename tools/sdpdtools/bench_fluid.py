@@ -1,6 +1,5 @@
 """Fluid benchmark: the same periodic fluid (same particles, cutoff, time step)
 run with sdpd/quintic and with LAMMPS's own SPH/SDPD styles, alternating."""
-import math
 import os
 import re
 

@@ -5,7 +5,7 @@ amplitude.dat), and check convergence with resolution."""
 import os
 import numpy as np
 
-from ..lammps import TOP, run, read_fix_ave_time
+from ..lammps import run, read_fix_ave_time
 from ..report import save_png
 
 
