@@ -2,11 +2,12 @@
 import os
 
 from . import decay
+from ..lammps import TOP
 from ..report import results_dir
 
 NAME = "shearwave3d"
 SUMMARY = "transverse shear-wave decay in 3D against nu k^2 (limit 2 % at the finest n)"
-SCRIPT = os.path.join(decay.TOP, "examples", "validation", NAME, "in.shearwave3d")
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.shearwave3d")
 
 
 def quick(work, v):

@@ -2,11 +2,12 @@
 import os
 
 from . import decay
+from ..lammps import TOP
 from ..report import results_dir
 
 NAME = "tgv2d"
 SUMMARY = "Taylor-Green vortex decay in 2D against nu (kx^2+ky^2) (limit 2 % at the finest n)"
-SCRIPT = os.path.join(decay.TOP, "examples", "validation", NAME, "in.tgv2d")
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.tgv2d")
 
 
 def quick(work, v):
