@@ -187,8 +187,11 @@ QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors 3-6 % in 1.5 time units
 
 
 def full(work, v, seeds=SEEDS, tend=TEND):
-    """One run per seed (one core each, ~95 min), a T = 0 drag run; PASS/FAIL as
-    the module's doc says; results/ gets summary, brownian3d.dat and a plot."""
+    """One run per seed (~70 min each on one core), a T = 0 drag run (~6 min);
+    PASS/FAIL as the module's doc says; results/ gets summary, brownian3d.dat
+    and a plot. The seeds run one after the other here; to use one core each,
+    run simulate(WORK/brownian3d/seedN, TEND, N) per seed first, then
+    tools/validate brownian3d --work WORK reuses them."""
     runs = [simulate(os.path.join(work, f"seed{seed}"), tend, seed) for seed in seeds]
     report(work, v, runs, seeds, tend)
 
