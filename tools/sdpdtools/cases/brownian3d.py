@@ -48,7 +48,8 @@ BUILDER = os.path.join(TOP, "tools", "build_suspension")
 L, NU, KT = 3.0, 20.0, 1.0
 CELLS = 12                               # bcc cells per side
 # the cap of the no-slip extrapolation, the pair's default: at a/dx = 5 it leaves
-# the T = 0 drag 16 % below Zick & Homsy's (10: 1-2 %), but at T > 0 a cap of 10
+# the T = 0 drag 15 % below Zick & Homsy's (K = 82.8 against 97.65; a cap of 3:
+# 94.1, -3.7 %; 10: 95.6-96.9, -1 to -2 %, still creeping up), but at T > 0 a cap of 10
 # kicks the sphere by 5-20 standard deviations about twice per time unit
 # (fluid-boundary pairs with 10 times a fluid pair's friction are beyond the
 # explicit step's stability at this dt), so D is compared with the model's drag
