@@ -108,7 +108,7 @@ def finished_run(work, tend):
     if not (os.path.exists(log) and os.path.exists(traj)) or "Total wall time" not in open(log).read():
         return False
     with open(traj, "rb") as f:
-        f.seek(max(0, os.path.getsize(traj) - 400))
+        f.seek(max(0, os.path.getsize(traj) - 4096))    # a 3D line is ~450 bytes
         last = f.read().decode().strip().splitlines()[-1].split()
     return abs(float(last[0]) - tend) < 0.01 * tend
 
