@@ -123,18 +123,19 @@ def analyse(runs, diffusion=True):
     blocks = {"v2": [], "w2": []}
     if diffusion:
         blocks.update(D=[], Dr=[])
-    lags = None
+    lags, msds = None, []
     for tr in runs:
         if diffusion:
-            ds, lags, _ = block_slopes(tr["t"], tr["x"], 3, lo, hi)
-            drs, _, _ = block_slopes(tr["t"], tr["phi"], 3, lo, hi)
+            ds, lags, m = block_slopes(tr["t"], tr["x"], 3, lo, hi)
+            drs, _, mr = block_slopes(tr["t"], tr["phi"], 3, lo, hi)
+            msds.append((m, mr))
             blocks["D"] += list(ds)
             blocks["Dr"] += list(drs)
         blocks["v2"] += list(block_means(np.mean(tr["v"] ** 2, axis=1)))
         blocks["w2"] += list(block_means(np.mean(tr["omega"] ** 2, axis=1)))
     res = {k: (np.mean(b), np.std(b, ddof=1) / math.sqrt(len(b))) for k, b in blocks.items()}
     v = np.concatenate([tr["v"] for tr in runs])
-    res.update(kurt=np.mean(v ** 4) / np.mean(v ** 2) ** 2, v=v, lags=lags, total_mass=runs[0]["total_mass"],
+    res.update(kurt=np.mean(v ** 4) / np.mean(v ** 2) ** 2, v=v, lags=lags, msds=msds, total_mass=runs[0]["total_mass"],
                time=sum(tr["t"][-1] - tr["t"][0] for tr in runs))
     return res
 
@@ -227,13 +228,10 @@ def report(work, v, runs, seeds, tend):
             f.write(f"{key} {res[key][0]:.6g} {res[key][1]:.3g} {refval:.6g}\n")
         f.write(f"D_einstein_Kdx {D_dx:.6g} 0 {D_dx:.6g}\nkurtosis {res['kurt']:.4f} 0 3\n")
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
-    lo, hi = FIT[0] * TAU, FIT[1] * TAU
-    for i, tr in enumerate(runs):
-        _, lags, m = block_slopes(tr["t"], tr["x"], 3, lo, hi)
-        _, _, mr = block_slopes(tr["t"], tr["phi"], 3, lo, hi)
-        axes[0].plot(lags / TAU, m / 6, label=f"seed {seeds[i]}")
-        axes[1].plot(lags / TAU, mr / 6, label=f"seed {seeds[i]}")
     lags = res["lags"]
+    for seed, (m, mr) in zip(seeds, res["msds"]):
+        axes[0].plot(lags / TAU, m / 6, label=f"seed {seed}")
+        axes[1].plot(lags / TAU, mr / 6, label=f"seed {seed}")
     axes[0].plot(lags / TAU, ref["D"] * lags, "k--", label="kB T t/(6 pi eta a lambda), Zick & Homsy")
     axes[0].plot(lags / TAU, D_dx * lags, "k:", label="kB T t/(eta K_dx)")
     axes[1].plot(lags / TAU, ref["Dr_free"] * lags, "k:", label="kB T t/(8 pi eta a^3), unbounded")
