@@ -7,7 +7,7 @@ slowest-mode time tau = L^2/(4 pi^2 nu) grows as (L/dx)^5): L = 3
 Zick & Homsy's exact drag), a/dx = 5.04 (bcc fluid of 12 cells per side; the
 boundary shell, r_c = 0.79 thick, fills most of the sphere), kB T = 1, c = 15
 v_th as T1, nu = 20, where the viscous and the acoustic time step limits meet,
-beta_max 1.5 (see BETA_MAX). Cost: ~37 time units (3200 tau) per hour per core.
+beta_max 3 (see BETA_MAX). Cost: ~27 time units (2300 tau) per hour per core.
 Re = V_th a/nu = 0.025, Ma = V_th/c = 0.003, Sc = nu/D ~ 3 10^4.
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
@@ -47,20 +47,25 @@ SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 L, NU, KT = 3.0, 20.0, 1.0
 CELLS = 12                               # bcc cells per side
-# the cap of the no-slip extrapolation, the pair's default: at a/dx = 5 it leaves
-# the T = 0 drag 15 % below Zick & Homsy's (K = 82.8 against 97.65; a cap of 3:
-# 94.1, -3.7 %; 10: 95.6-96.9, -1 to -2 %, still creeping up), but at T > 0 a cap of 10
-# kicks the sphere by 5-20 standard deviations about twice per time unit
-# (fluid-boundary pairs with 10 times a fluid pair's friction are beyond the
-# explicit step's stability at this dt), so D is compared with the model's drag
-BETA_MAX = 1.5
+# the cap of the no-slip extrapolation and the time step (a fraction of the
+# smaller of the viscous and sound limits). The pair's default cap, 1.5, leaves
+# the T = 0 drag at a/dx = 5 15 % below Zick & Homsy's (K = 82.8 against 97.65;
+# a cap of 3: 94.1, -3.7 %; 10: 95.6-96.9, -1 to -2 %, still creeping up). At
+# T > 0 a fluid-boundary pair has up to beta_max times a fluid pair's friction,
+# so the step must stay below the viscous limit over beta_max (the pair warns):
+# a cap of 10 at half the limit kicked the sphere by 5-20 standard deviations
+# about twice per time unit. The full case uses a cap of 3 at 0.36 of the
+# smaller limit (0.32 of the viscous one, 1.4x the steps); the quick case and
+# results/beta1.5 the default cap at the usual half of the limit.
+BETA_MAX, DT_FACTOR = 3.0, 0.36
+DEFAULT_BETA_MAX, DEFAULT_DT_FACTOR = 1.5, 0.5
 DX = L / (CELLS * 2.0 ** (1.0 / 3.0))
 SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
 # full runs: independent seeds of TEND time units each, one per core
 SEEDS = (2468, 1357)
-TEND = 40.0
+TEND = 55.0
 
 
 def tracers(atoms, centre):
@@ -72,7 +77,7 @@ def tracers(atoms, centre):
     return [int(ids[outer][np.argmax(r[outer, k] / norm[outer])]) for k in range(3)]
 
 
-def simulate(work, tend, seed, nprocs=1, teq=1.0):
+def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=DT_FACTOR):
     """Run (or reuse the finished run in work with the same tend) and read it."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.sphere")
@@ -85,7 +90,8 @@ def simulate(work, tend, seed, nprocs=1, teq=1.0):
     nfluid = sum(w[2] == "1" for w in atoms)
     if not finished_run(work, tend):
         run(SCRIPT, work, dict(data=data, dim=3, L=L, dx=DX, nu=NU, T=KT, tracer=t1, tracer2=t2, tracer3=t3,
-                             tend=tend, seed=seed, teq=teq, beta_max=BETA_MAX), nprocs=nprocs)
+                             tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor),
+            nprocs=nprocs)
     return trajectory(os.path.join(work, "trajectory.dat"), nfluid * DX ** 3 + SPHERE)
 
 
@@ -157,8 +163,8 @@ EINSTEIN_TEND = 60.0
 def einstein(work):
     """kB T/(eta K_dx), K_dx the drag of a fixed sphere in the same cell at the
     same dx and extrapolation cap (drag3d's T = 0 run, ~6 min; its K and K of
-    the quarter before are kept in work/drag.txt and reused)"""
-    saved = os.path.join(work, "drag.txt")
+    the quarter before are kept in work/drag_betaB.txt (B the cap) and reused)"""
+    saved = os.path.join(work, f"drag_beta{BETA_MAX:g}.txt")
     if os.path.exists(saved):
         K, K_before = (float(w) for w in open(saved).read().split())
     else:
@@ -180,7 +186,8 @@ def quick(work, v):
     """One seed, QUICK_TIME time units after 0.3 of equilibration (~2 min):
     equipartition of the sphere's translation and rotation, limits of about 3
     block errors."""
-    res = analyse([simulate(os.path.join(work, "quick"), QUICK_TIME, SEEDS[0], teq=0.3)], diffusion=False)
+    res = analyse([simulate(os.path.join(work, "quick"), QUICK_TIME, SEEDS[0], teq=0.3,
+                             beta_max=DEFAULT_BETA_MAX, dt_factor=DEFAULT_DT_FACTOR)], diffusion=False)
     check_equipartition(v, NAME + "-quick", res, references(res["total_mass"]), QUICK_LIMITS)
 
 
@@ -188,13 +195,17 @@ QUICK_TIME = 1.5
 QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors 3-6 % in 1.5 time units
 
 
+def run_dir(work, seed):
+    return os.path.join(work, f"seed{seed}_beta{BETA_MAX:g}")
+
+
 def full(work, v, seeds=SEEDS, tend=TEND):
-    """One run per seed (~70 min each on one core), a T = 0 drag run (~6 min);
+    """One run per seed (~2 h each on one core), a T = 0 drag run (~6 min);
     PASS/FAIL as the module's doc says; results/ gets summary, brownian3d.dat
     and a plot. The seeds run one after the other here; to use one core each,
-    run simulate(WORK/brownian3d/seedN, TEND, N) per seed first, then
+    run simulate(run_dir(WORK/brownian3d, N), TEND, N) per seed first, then
     tools/validate brownian3d --work WORK reuses them."""
-    runs = [simulate(os.path.join(work, f"seed{seed}"), tend, seed) for seed in seeds]
+    runs = [simulate(run_dir(work, seed), tend, seed) for seed in seeds]
     report(work, v, runs, seeds, tend)
 
 
