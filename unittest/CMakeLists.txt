@@ -215,6 +215,12 @@ add_test(NAME tools:stokes2d
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stokes2d.py ${SDPD_DIR}/tools)
 set_tests_properties(tools:stokes2d PROPERTIES PASS_REGULAR_EXPRESSION "stokes2d: OK")
 
+# ---- sdpdtools.lammps.run reuses a finished run of the same input and variables
+add_test(NAME tools:run_reuse
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run_reuse.py ${SDPD_DIR}/tools
+                 $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/run-reuse)
+set_tests_properties(tools:run_reuse PROPERTIES PASS_REGULAR_EXPRESSION "run_reuse: OK")
+
 # ---- the confined (channel) Stokes reference of torque2d and jeffery2d
 add_test(NAME tools:stokes_channel
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stokes_channel.py ${SDPD_DIR}/tools)

@@ -27,21 +27,34 @@ def mpirun_prefix(nprocs):
     return [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)]
 
 
-def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=None):
-    """Run one LAMMPS input in workdir with -var NAME VALUE pairs; return the log text."""
+def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=None, reuse=False):
+    """Run one LAMMPS input in workdir with -var NAME VALUE pairs; return the log text.
+    reuse: return the log of a finished run in workdir of the same input with the
+    same variables instead (LOG.key records them) - for long validation runs."""
     os.makedirs(workdir, exist_ok=True)
-    cmd = mpirun_prefix(nprocs) + [lmp_binary(), "-in", os.path.abspath(script), "-log", log,
-                                   "-echo", "none", "-screen", "none", "-nocite"]
+    args = []
     for name, value in (variables or {}).items():
-        cmd += ["-var", name, str(value)]
+        args += ["-var", name, str(value)]
+    logpath, keypath = os.path.join(workdir, log), os.path.join(workdir, log + ".key")
+    key = " ".join([os.path.relpath(os.path.abspath(script), TOP)] + args)
+    if reuse and os.path.exists(keypath) and open(keypath).read() == key and finished(logpath):
+        return open(logpath).read()
+    cmd = mpirun_prefix(nprocs) + [lmp_binary(), "-in", os.path.abspath(script), "-log", log,
+                                   "-echo", "none", "-screen", "none", "-nocite"] + args
     proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
-    logpath = os.path.join(workdir, log)
     text = open(logpath).read() if os.path.exists(logpath) else ""
     if proc.returncode != 0 or "ERROR" in text:
         err = [l for l in text.splitlines() if "ERROR" in l]
         raise RuntimeError(f"LAMMPS failed in {workdir} ({' '.join(cmd)}):\n"
                            + "\n".join(err or [proc.stderr[-2000:]]))
+    with open(keypath, "w") as f:
+        f.write(key)
     return text
+
+
+def finished(logpath):
+    """the LAMMPS log at logpath is that of a run that ended normally"""
+    return os.path.exists(logpath) and "Total wall time" in open(logpath).read()
 
 
 def thermo_blocks(logtext):

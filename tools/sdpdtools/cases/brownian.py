@@ -32,7 +32,7 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, data_atoms, run, read_rows
+from ..lammps import TOP, data_atoms, finished, run, read_rows
 from ..report import results_dir, save_png
 from ..shear import block_mean
 
@@ -105,7 +105,7 @@ def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid"):
 def finished_run(work, tend):
     """work holds a completed run that reached time tend"""
     log, traj = os.path.join(work, "log.lammps"), os.path.join(work, "trajectory.dat")
-    if not (os.path.exists(log) and os.path.exists(traj)) or "Total wall time" not in open(log).read():
+    if not (finished(log) and os.path.exists(traj)):
         return False
     with open(traj, "rb") as f:
         f.seek(max(0, os.path.getsize(traj) - 4096))    # a 3D line is ~450 bytes

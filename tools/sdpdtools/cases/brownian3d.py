@@ -162,16 +162,10 @@ EINSTEIN_TEND = 60.0
 
 def einstein(work):
     """kB T/(eta K_dx), K_dx the drag of a fixed sphere in the same cell at the
-    same dx and extrapolation cap (drag3d's T = 0 run, ~6 min; its K and K of
-    the quarter before are kept in work/drag_betaB.txt (B the cap) and reused)"""
-    saved = os.path.join(work, f"drag_beta{BETA_MAX:g}.txt")
-    if os.path.exists(saved):
-        K, K_before = (float(w) for w in open(saved).read().split())
-    else:
-        K, K_before, a_dx = drag3d.drag(work, C, PER_SIDE, tend=EINSTEIN_TEND, beta_max=BETA_MAX)
-        assert abs(a_dx - 1 / DX) < 1e-9 * a_dx, "drag3d's lattice differs from this case's"
-        with open(saved, "w") as f:
-            f.write(f"{K!r} {K_before!r}\n")
+    same dx and extrapolation cap (drag3d's T = 0 run, ~6 min, reused when
+    finished), and K_dx over the quarter before"""
+    K, K_before, a_dx = drag3d.drag(work, C, PER_SIDE, tend=EINSTEIN_TEND, beta_max=BETA_MAX)
+    assert abs(a_dx - 1 / DX) < 1e-9 * a_dx, "drag3d's lattice differs from this case's"
     return KT / (NU * K), K, K_before
 
 

@@ -143,7 +143,8 @@ def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX, beta_max=None, 
     beta_max replaces the input's cap of the extrapolation (10); shape general
     describes the sphere by its boundary particles' nearest surface points and
     normals (the tangent plane there), curved adds the radius of curvature (the
-    osculating sphere there)."""
+    osculating sphere there). A finished run of the same settings in work is
+    reused."""
     wd = run_dir(work, C, per_side, fluid, relax, beta_max, shape)
     L, dx, data = setup(wd, C, per_side, fluid, surface={"general": "--surface", "curved": "--curvature"}.get(shape))
     if tend is None:
@@ -151,7 +152,7 @@ def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX, beta_max=None, 
     cap = {} if beta_max is None else dict(beta_max=beta_max)
     run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=body_force(C, L), tend=tend,
                          pb=BACKGROUND_PRESSURE, relax=relax, shape=shape, ncol=7 if shape == "curved" else 6,
-                         **cap))
+                         **cap), reuse=True)
     return measured(wd, C, dx)
 
 

@@ -1,0 +1,38 @@
+"""sdpdtools.lammps.run(reuse=True): a finished run of the same input with the
+same variables is not run again; other variables, a different input or an
+unfinished log run it. Arguments: tools folder, lmp binary, scratch folder.
+Prints "run_reuse: OK" when all hold."""
+import os
+import shutil
+import sys
+
+sys.path.insert(0, sys.argv[1])
+from expectations import expect, finish  # noqa: E402
+from sdpdtools import lammps  # noqa: E402
+
+os.environ["SDPD_LMP"] = sys.argv[2]
+work = sys.argv[3]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+script = os.path.join(work, "in.count")
+with open(script, "w") as f:
+    # every real run appends one line to runs.txt, so the number of lines counts them
+    f.write('variable x index 1\nprint "x ${x}" append runs.txt screen no\n')
+
+
+def runs():
+    return len(open(os.path.join(work, "runs.txt")).read().splitlines())
+
+
+lammps.run(script, work, dict(x=1), reuse=True)
+lammps.run(script, work, dict(x=1), reuse=True)
+expect(runs() == 1, f"same input and variables: {runs()} run(s) (1)")
+lammps.run(script, work, dict(x=2), reuse=True)
+expect(runs() == 2, f"another value: {runs()} runs (2)")
+lammps.run(script, work, dict(x=2))
+expect(runs() == 3, f"reuse off: {runs()} runs (3)")
+with open(os.path.join(work, "log.lammps"), "a") as f:
+    f.truncate(0)             # as if the run had been killed
+lammps.run(script, work, dict(x=2), reuse=True)
+expect(runs() == 4, f"unfinished log: {runs()} runs (4)")
+finish("run_reuse")
