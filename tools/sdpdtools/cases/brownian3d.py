@@ -169,6 +169,30 @@ def einstein(work):
     return KT / (NU * K), K, K_before
 
 
+# the drag in the thermal fluid: mean fluid speed ~1.5 (Re 0.075, Ma 0.009);
+# 1-unit blocks, the first 2 dropped (start-up and equilibration); the block
+# mean of V scatters by ~2 % (the fluid's thermal mean velocity, 0.18, over
+# its drag relaxation time 0.012)
+THERMAL_DRAG_V, THERMAL_DRAG_BLOCKS, THERMAL_DRAG_SETTLE = 1.5, 14, 2
+
+
+def thermal_einstein(work):
+    """kB T/(eta K_T) and its standard error: K_T the drag of the sphere held
+    fixed in the thermal fluid with the Brownian runs' pair settings, cap and
+    time step (in.drag3d at kB T = 1, flow driven by a body force g on the
+    fluid; K_T = g M_total/<V> exactly, as the mean force balances g M_fluid),
+    THERMAL_DRAG_BLOCKS time units (~30 min on one core, reused when finished)"""
+    L_box, dx, data = drag3d.setup(work, C, PER_SIDE, "bcc")
+    assert abs(L_box - L) < 1e-12 and abs(dx - DX) < 1e-9 * DX, "drag3d's cell differs from this case's"
+    total_mass = sum(w[2] == "1" for w in data_atoms(data)) * DX ** 3 + SPHERE
+    g = THERMAL_DRAG_V * NU * drag3d.reference(C) / total_mass
+    run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=15.0 * math.sqrt(KT / DX ** 3),
+                                  T=KT, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=DT_FACTOR,
+                                  tend=float(THERMAL_DRAG_BLOCKS), nblk=THERMAL_DRAG_BLOCKS), reuse=True)
+    D = KT * np.array(read_rows(os.path.join(work, "drag.dat")))[THERMAL_DRAG_SETTLE:, 1] / (g * total_mass)
+    return D.mean(), D.std(ddof=1) / math.sqrt(len(D))
+
+
 def check_equipartition(v, case, res, ref, limits):
     for key, what in (("v2", "<V_x^2>, Maxwell-Boltzmann with the full sphere mass"),
                       ("w2", "<omega_x^2>, equipartition with the full sphere inertia 2/5 M a^2")):
