@@ -25,6 +25,9 @@ Checks, each with a standard error from block averages pooled over the runs
   (drag3d.reference), 3 %, with its standard error, which must be below 3 %;
 - D against the Einstein relation with the drag K_dx this model has at the same
   dx (a T = 0 drag run, drag3d's), 3 standard errors: the thermal scheme alone;
+- D against the Einstein relation with the drag K_T of the sphere held fixed in
+  the thermal fluid with the same pair settings (thermal_einstein), 3 combined
+  standard errors: fluctuation-dissipation with no T = 0 reference in between;
 - printed: D_r beside the unbounded kB T/(8 pi eta a^3).
 In a periodic box with zero total momentum the Einstein relation is
 D = kB T V/(g M_total) for the fixed-sphere drag run driven by a body force g on
@@ -236,6 +239,7 @@ def report(work, v, runs, seeds, tend):
     res = analyse(runs)
     ref = references(res["total_mass"])
     D_dx, K_dx, K_before = einstein(os.path.join(work, "drag"))
+    D_T, D_T_se = thermal_einstein(os.path.join(work, "drag-thermal"))
     case = f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau)"
     check_equipartition(v, case, res, ref, dict(v2=3.0, w2=3.0))
     D, D_se = res["D"]
@@ -245,6 +249,11 @@ def report(work, v, runs, seeds, tend):
     v.check(case, D, D_dx, 300 * D_se / D, fmt=".5g",
             what=f"D vs the Einstein relation with this model's drag, kB T/(eta K_dx), K_dx/K_ZH = "
                  f"{K_dx / drag3d.reference(C):.4f} (a/dx = {1 / DX:.2f}), limit 3 standard errors")
+    se = math.hypot(D_se, D_T_se)
+    v.check(case, D, D_T, 300 * se / D, fmt=".5g",
+            what=f"D vs the Einstein relation with the drag in the thermal fluid, kB T/(eta K_T) (+- "
+                 f"{100 * D_T_se / D_T:.2g}%), K_T/K_ZH = {KT / (NU * D_T) / drag3d.reference(C):.4f}, "
+                 "limit 3 combined standard errors")
     Dr, Dr_se = res["Dr"]
     print(f"{case}: kurtosis of V {res['kurt']:.3f} (Gaussian 3); D_r {Dr:.5g} +- {Dr_se:.2g}, unbounded "
           f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information); drag run steady: K_dx {K_dx:.5g}, "
@@ -255,14 +264,16 @@ def report(work, v, runs, seeds, tend):
                 f"tau = {TAU:.5g}\n# quantity  measured  standard_error  reference\n")
         for key, refval in (("D", ref["D"]), ("Dr", ref["Dr_free"]), ("v2", ref["v2"]), ("w2", ref["w2"])):
             f.write(f"{key} {res[key][0]:.6g} {res[key][1]:.3g} {refval:.6g}\n")
-        f.write(f"D_einstein_Kdx {D_dx:.6g} 0 {D_dx:.6g}\nkurtosis {res['kurt']:.4f} 0 3\n")
+        f.write(f"D_einstein_Kdx {D_dx:.6g} 0 {D_dx:.6g}\nD_einstein_KT {D_T:.6g} {D_T_se:.3g} {D_T:.6g}\n"
+                f"kurtosis {res['kurt']:.4f} 0 3\n")
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
     lags = res["lags"]
     for seed, (m, mr) in zip(seeds, res["msds"]):
         axes[0].plot(lags / TAU, m / 6, label=f"seed {seed}")
         axes[1].plot(lags / TAU, mr / 6, label=f"seed {seed}")
     axes[0].plot(lags / TAU, ref["D"] * lags, "k--", label="kB T t/(6 pi eta a lambda), Zick & Homsy")
-    axes[0].plot(lags / TAU, D_dx * lags, "k:", label="kB T t/(eta K_dx)")
+    axes[0].plot(lags / TAU, D_dx * lags, "k:", label="kB T t/(eta K_dx), K_dx at T = 0")
+    axes[0].plot(lags / TAU, D_T * lags, "k-.", label="kB T t/(eta K_T), K_T in the thermal fluid")
     axes[1].plot(lags / TAU, ref["Dr_free"] * lags, "k:", label="kB T t/(8 pi eta a^3), unbounded")
     for ax, ylabel in zip(axes[:2], ("MSD / 6", "rotation-vector MSD / 6")):
         ax.axvspan(FIT[0], FIT[1], color="0.9")
