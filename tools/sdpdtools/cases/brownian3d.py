@@ -7,8 +7,11 @@ slowest-mode time tau = L^2/(4 pi^2 nu) grows as (L/dx)^5): L = 3
 Zick & Homsy's exact drag), a/dx = 5.04 (bcc fluid of 12 cells per side; the
 boundary shell, r_c = 0.79 thick, fills most of the sphere), kB T = 1, c = 15
 v_th as T1, nu = 20, where the viscous and the acoustic time step limits meet,
-beta_max 3 (see BETA_MAX). Cost: ~27 time units (2300 tau) per hour per core.
-Re = V_th a/nu = 0.025, Ma = V_th/c = 0.003, Sc = nu/D ~ 3 10^4.
+beta_max 3 (see BETA_MAX), pb 0 (the pair's default). Cost: ~29 time units
+(2500 tau) per hour per core. Re = V_th a/nu = 0.025, Ma = V_th/c = 0.003,
+Sc = nu/D ~ 3 10^4. With these settings the drag of the sphere held fixed is
+11 % below Zick & Homsy's at T = 0 and at kB T = 1 alike (pb auto: 6 %;
+results/drag_settings.txt), so D is expected that much above their value.
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
