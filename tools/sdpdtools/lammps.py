@@ -39,6 +39,8 @@ def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=Non
     key = " ".join([os.path.relpath(os.path.abspath(script), TOP)] + args)
     if reuse and os.path.exists(keypath) and open(keypath).read() == key and finished(logpath):
         return open(logpath).read()
+    if os.path.exists(keypath):
+        os.remove(keypath)          # this run replaces the one it described
     cmd = mpirun_prefix(nprocs) + [lmp_binary(), "-in", os.path.abspath(script), "-log", log,
                                    "-echo", "none", "-screen", "none", "-nocite"] + args
     proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
