@@ -1,6 +1,6 @@
 """sdpdtools.lammps.run(reuse=True): a finished run of the same input with the
 same variables is not run again; other variables, a different input or an
-unfinished log run it. Arguments: tools folder, lmp binary, scratch folder.
+unfinished log run it; a folder whose run is still active is refused. Arguments: tools folder, lmp binary, scratch folder.
 Prints "run_reuse: OK" when all hold."""
 import os
 import shutil
@@ -35,4 +35,14 @@ with open(os.path.join(work, "log.lammps"), "a") as f:
     f.truncate(0)             # as if the run had been killed
 lammps.run(script, work, dict(x=2), reuse=True)
 expect(runs() == 4, f"unfinished log: {runs()} runs (4)")
+# another live process (this one's parent) holds the folder: no run, a clear error
+with open(os.path.join(work, "log.lammps.pid"), "w") as f:
+    f.write(str(os.getppid()))
+try:
+    lammps.run(script, work, dict(x=3))
+    refused = False
+except RuntimeError as exc:
+    refused = "still active" in str(exc)
+expect(refused and runs() == 4, f"a run active in the folder: refused {refused}, {runs()} runs (4)")
+os.remove(os.path.join(work, "log.lammps.pid"))
 finish("run_reuse")

@@ -39,11 +39,18 @@ def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=Non
     key = " ".join([os.path.relpath(os.path.abspath(script), TOP)] + args)
     if reuse and os.path.exists(keypath) and open(keypath).read() == key and finished(logpath):
         return open(logpath).read()
+    guard_active_run(workdir, log)
     if os.path.exists(keypath):
         os.remove(keypath)          # this run replaces the one it described
     cmd = mpirun_prefix(nprocs) + [lmp_binary(), "-in", os.path.abspath(script), "-log", log,
                                    "-echo", "none", "-screen", "none", "-nocite"] + args
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
+    pidpath = os.path.join(workdir, log + ".pid")
+    with open(pidpath, "w") as f:
+        f.write(str(os.getpid()))
+    try:
+        proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
+    finally:
+        os.remove(pidpath)
     text = open(logpath).read() if os.path.exists(logpath) else ""
     if proc.returncode != 0 or "ERROR" in text:
         err = [l for l in text.splitlines() if "ERROR" in l]
@@ -52,6 +59,22 @@ def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=Non
     with open(keypath, "w") as f:
         f.write(key)
     return text
+
+
+def guard_active_run(workdir, log):
+    """Refuse to start a run in workdir while another process still runs one
+    there (LOG.pid names it): the new run would overwrite its output."""
+    pidpath = os.path.join(workdir, log + ".pid")
+    if not os.path.exists(pidpath):
+        return
+    pid = int(open(pidpath).read() or 0)
+    try:
+        os.kill(pid, 0)
+    except (OSError, ValueError):
+        return                      # a stale file of a run that was killed
+    if pid != os.getpid():
+        raise RuntimeError(f"a LAMMPS run is still active in {workdir} (process {pid}); "
+                           "wait for it or stop it first")
 
 
 def finished(logpath):
