@@ -39,12 +39,12 @@ def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=Non
     key = " ".join([os.path.relpath(os.path.abspath(script), TOP)] + args)
     if reuse and os.path.exists(keypath) and open(keypath).read() == key and finished(logpath):
         return open(logpath).read()
-    guard_active_run(workdir, log)
+    pidpath = os.path.join(workdir, log + ".pid")
+    guard_active_run(pidpath)
     if os.path.exists(keypath):
         os.remove(keypath)          # this run replaces the one it described
     cmd = mpirun_prefix(nprocs) + [lmp_binary(), "-in", os.path.abspath(script), "-log", log,
                                    "-echo", "none", "-screen", "none", "-nocite"] + args
-    pidpath = os.path.join(workdir, log + ".pid")
     with open(pidpath, "w") as f:
         f.write(str(os.getpid()))
     try:
@@ -61,10 +61,9 @@ def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=Non
     return text
 
 
-def guard_active_run(workdir, log):
-    """Refuse to start a run in workdir while another process still runs one
-    there (LOG.pid names it): the new run would overwrite its output."""
-    pidpath = os.path.join(workdir, log + ".pid")
+def guard_active_run(pidpath):
+    """Refuse to start a run in a folder while another process still runs one
+    there (pidpath, LOG.pid, names it): the new run would overwrite its output."""
     if not os.path.exists(pidpath):
         return
     pid = int(open(pidpath).read() or 0)
@@ -72,9 +71,8 @@ def guard_active_run(workdir, log):
         os.kill(pid, 0)
     except (OSError, ValueError):
         return                      # a stale file of a run that was killed
-    if pid != os.getpid():
-        raise RuntimeError(f"a LAMMPS run is still active in {workdir} (process {pid}); "
-                           "wait for it or stop it first")
+    raise RuntimeError(f"a LAMMPS run is still active in {os.path.dirname(pidpath)} (process {pid}); "
+                       "wait for it or stop it first")
 
 
 def finished(logpath):
