@@ -53,8 +53,24 @@ def array_drag(C):
     return 4 * math.pi / (-0.5 * math.log(C) - 0.738 + C - 0.887 * C ** 2 + 2.039 * C ** 3)
 
 
-def sound_speed(dx):
-    return 15.0 * math.sqrt(KT / (dx * dx))
+def sound_speed(dx, dim=2):
+    """15 v_th, v_th = sqrt(kB T/m) of a fluid particle of mass rho dx^dim"""
+    return 15.0 * math.sqrt(KT / dx ** dim)
+
+
+def cell_mass(data, dx, dim, solid_volume):
+    """The mass in the cell of a data file: its fluid particles (rho dx^dim
+    each, rho = 1) and the full solid"""
+    return sum(w[2] == "1" for w in data_atoms(data)) * dx ** dim + solid_volume
+
+
+def thermal_drag_diffusion(work, g, total_mass, settle):
+    """Einstein's D = kB T <V>/(g M_total) of the finished thermal drag run in
+    work (a fixed solid, flow driven by a body force g on the fluid), from the
+    block means of V in drag.dat, the first settle blocks dropped: (mean,
+    standard error)"""
+    D = KT * np.array(read_rows(os.path.join(work, "drag.dat")))[settle:, 1] / (g * total_mass)
+    return D.mean(), D.std(ddof=1) / math.sqrt(len(D))
 
 
 def einstein(work, dx, thermal=False):
@@ -75,14 +91,10 @@ def einstein(work, dx, thermal=False):
     extra = dict(T=KT, tend=100.0, nblk=40) if thermal else dict(tend=1.5)
     run(drag2d.SCRIPT, work, dict(data=data, L=L, dx=dx, g=g, eta=NU, c=sound_speed(dx), beta_max=BETA_MAX,
                                   **extra))
-    rows = np.array(read_rows(os.path.join(work, "drag.dat")))
-    if not thermal:
-        V, F_disk = rows[-1, 1:3]
-        return KT / (NU * (F_disk + g * math.pi) / (NU * V))
-    total_mass = sum(w[2] == "1" for w in data_atoms(data)) * dx * dx + math.pi
-    V = rows[4:, 1]                            # the first 10 time units settle the flow
-    D = KT * V / (g * total_mass)
-    return D.mean(), D.std(ddof=1) / math.sqrt(len(D))
+    if thermal:                             # the first 10 time units settle the flow
+        return thermal_drag_diffusion(work, g, cell_mass(data, dx, 2, math.pi), settle=4)
+    V, F_disk = read_rows(os.path.join(work, "drag.dat"))[-1][1:3]
+    return KT / (NU * (F_disk + g * math.pi) / (NU * V))
 
 
 def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid"):
@@ -94,12 +106,11 @@ def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid"):
                    check=True, capture_output=True)
     atoms = data_atoms(data)
     tracer = next(int(w[0]) for w in atoms if w[2] == "2")
-    nfluid = sum(w[2] == "1" for w in atoms)
     if not finished_run(work, tend):
         run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed,
                              extrapolate=extrapolate),
             nprocs=nprocs)
-    return trajectory(os.path.join(work, "trajectory.dat"), nfluid * dx * dx + math.pi)
+    return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, dx, 2, math.pi))
 
 
 def finished_run(work, tend):

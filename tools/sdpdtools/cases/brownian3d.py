@@ -46,7 +46,8 @@ import numpy as np
 from ..lammps import TOP, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
-from .brownian import BLOCKS, FIT, SCRIPT, block_slopes, finished_run, plot_velocity_pdf
+from .brownian import (BLOCKS, FIT, SCRIPT, block_slopes, cell_mass, finished_run, plot_velocity_pdf,
+                       sound_speed, thermal_drag_diffusion)
 
 NAME = "brownian3d"
 SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia, D vs Zick & Homsy's drag"
@@ -93,12 +94,11 @@ def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=D
                    check=True, capture_output=True)
     atoms = data_atoms(data)
     t1, t2, t3 = tracers(atoms, np.full(3, L / 2))
-    nfluid = sum(w[2] == "1" for w in atoms)
     if not finished_run(work, tend):
         run(SCRIPT, work, dict(data=data, dim=3, L=L, dx=DX, nu=NU, T=KT, tracer=t1, tracer2=t2, tracer3=t3,
                              tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor),
             nprocs=nprocs)
-    return trajectory(os.path.join(work, "trajectory.dat"), nfluid * DX ** 3 + SPHERE)
+    return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, DX, 3, SPHERE))
 
 
 def trajectory(path, total_mass):
@@ -190,13 +190,12 @@ def thermal_einstein(work):
     THERMAL_DRAG_BLOCKS time units (~30 min on one core, reused when finished)"""
     L_box, dx, data = drag3d.setup(work, C, PER_SIDE, "bcc")
     assert abs(L_box - L) < 1e-12 and abs(dx - DX) < 1e-9 * DX, "drag3d's cell differs from this case's"
-    total_mass = sum(w[2] == "1" for w in data_atoms(data)) * DX ** 3 + SPHERE
+    total_mass = cell_mass(data, DX, 3, SPHERE)
     g = THERMAL_DRAG_V * NU * drag3d.reference(C) / total_mass
-    run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=15.0 * math.sqrt(KT / DX ** 3),
+    run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=sound_speed(DX, dim=3),
                                   T=KT, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=DT_FACTOR,
                                   tend=float(THERMAL_DRAG_BLOCKS), nblk=THERMAL_DRAG_BLOCKS), reuse=True)
-    D = KT * np.array(read_rows(os.path.join(work, "drag.dat")))[THERMAL_DRAG_SETTLE:, 1] / (g * total_mass)
-    return D.mean(), D.std(ddof=1) / math.sqrt(len(D))
+    return thermal_drag_diffusion(work, g, total_mass, THERMAL_DRAG_SETTLE)
 
 
 def check_equipartition(v, case, res, ref, limits):
