@@ -149,6 +149,12 @@ def data_atoms(path):
     return rows
 
 
+def cell_mass(data, dx, dim, solid_volume):
+    """The mass in the cell of a data file: its fluid particles (type 1, rho
+    dx^dim each, rho = 1) and the full solids' volume"""
+    return sum(w[2] == "1" for w in data_atoms(data)) * dx ** dim + solid_volume
+
+
 def read_fix_ave_time(path):
     """Rows of a fix ave/time file as a 2-D array."""
     return np.array(read_rows(path))

@@ -32,7 +32,7 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, data_atoms, finished, run, read_rows
+from ..lammps import TOP, cell_mass, data_atoms, finished, run, read_rows
 from ..report import results_dir, save_png
 from ..shear import block_mean
 
@@ -56,12 +56,6 @@ def array_drag(C):
 def sound_speed(dx, dim=2):
     """15 v_th, v_th = sqrt(kB T/m) of a fluid particle of mass rho dx^dim"""
     return 15.0 * math.sqrt(KT / dx ** dim)
-
-
-def cell_mass(data, dx, dim, solid_volume):
-    """The mass in the cell of a data file: its fluid particles (rho dx^dim
-    each, rho = 1) and the full solid"""
-    return sum(w[2] == "1" for w in data_atoms(data)) * dx ** dim + solid_volume
 
 
 def thermal_drag_diffusion(work, g, total_mass, settle):

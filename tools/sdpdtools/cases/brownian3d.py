@@ -43,11 +43,11 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, data_atoms, run, read_rows
+from ..lammps import TOP, cell_mass, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
-from .brownian import (BLOCKS, FIT, SCRIPT, block_slopes, cell_mass, finished_run, plot_velocity_pdf,
-                       sound_speed, thermal_drag_diffusion)
+from .brownian import (BLOCKS, FIT, SCRIPT, block_slopes, finished_run, plot_velocity_pdf, sound_speed,
+                       thermal_drag_diffusion)
 
 NAME = "brownian3d"
 SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia, D vs Zick & Homsy's drag"

@@ -28,7 +28,7 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, data_atoms, run, read_rows
+from ..lammps import TOP, cell_mass, run, read_rows
 from ..report import results_dir, save_png
 
 NAME = "impulse2d"
@@ -38,32 +38,31 @@ BUILDER = os.path.join(TOP, "tools", "build_suspension")
 FIT = (0.6, 1.8)        # two acoustic periods L/c at L = 60, c = 100
 
 
-def simulate(work, L=30.0, dx=0.2, nu=20.0, c=100.0, V0=1.0, tend=1.5, nprocs=2):
+def simulate(work, L=30.0, dx=0.2, nu=20.0, c=100.0, V0=1.0, tend=1.5, nprocs=2, dim=2):
+    """Run (a finished run with the same settings is reused) and return t,
+    u = V - V_cm and the impulse p0 = M V0 (M the full disk or sphere, rho = 1)"""
     os.makedirs(work, exist_ok=True)
-    data = os.path.join(work, "data.disk")
-    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(L), str(L), "--dx", str(dx),
-                    "--rc", str(4.5 * dx), "--radius", "1", "--at", str(L / 2), str(L / 2), "-o", data],
-                   check=True, capture_output=True)
-    run(SCRIPT, work, dict(data=data, L=L, dx=dx, nu=nu, c=c, V0=V0, tend=tend), nprocs=nprocs)
-    nfluid = count_fluid(data)
+    data = os.path.join(work, "data.disk" if dim == 2 else "data.sphere")
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", str(dim), "--box"] + [str(L)] * dim
+                   + ["--dx", str(dx), "--rc", str((4.5 if dim == 2 else 4.0) * dx), "--radius", "1",
+                      "--at"] + [str(L / 2)] * dim + ["-o", data], check=True, capture_output=True)
+    run(SCRIPT, work, dict(data=data, dim=dim, L=L, dx=dx, nu=nu, c=c, V0=V0, tend=tend), nprocs=nprocs,
+        reuse=True)
+    mass = math.pi if dim == 2 else 4.0 * math.pi / 3.0
     rows = np.array(read_rows(os.path.join(work, "velocity.dat")))
-    p0 = math.pi * V0                       # full disk mass rho pi a^2, rho = 1
-    total = nfluid * dx * dx + math.pi      # fluid particles carry rho dx^2
-    return rows[:, 0], rows[:, 1] - p0 / total, p0
+    p0 = mass * V0
+    return rows[:, 0], rows[:, 1] - p0 / cell_mass(data, dx, dim, mass), p0
 
 
-def count_fluid(data):
-    return sum(words[2] == "1" for words in data_atoms(data))
-
-
-def lattice_sum(t, p0, L, nu, kmax=200):
-    """u(t) of a diffusing impulse p0 at its origin in a periodic box (rho = 1)."""
-    n = np.arange(-kmax, kmax + 1)
-    kx, ky = np.meshgrid(2 * np.pi * n / L, 2 * np.pi * n / L, indexing="ij")
-    k2 = kx * kx + ky * ky
+def lattice_sum(t, p0, L, nu, kmax=200, dim=2):
+    """u(t) of a diffusing impulse p0 at its origin in a periodic box (rho = 1):
+    the transverse part of each Fourier mode but the mean decays at nu k^2."""
+    n = 2 * np.pi * np.arange(-kmax, kmax + 1) / L
+    k = np.meshgrid(*([n] * dim), indexing="ij")
+    k2 = sum(ki * ki for ki in k)
     keep = k2 > 0
-    weight = (1.0 - kx[keep] ** 2 / k2[keep])
-    return np.array([p0 / (L * L) * np.sum(weight * np.exp(-nu * k2[keep] * tt)) for tt in np.atleast_1d(t)])
+    weight = (1.0 - k[0][keep] ** 2 / k2[keep])
+    return np.array([p0 / L ** dim * np.sum(weight * np.exp(-nu * k2[keep] * tt)) for tt in np.atleast_1d(t)])
 
 
 def fit_exponent(t, u, lo, hi):
@@ -92,9 +91,9 @@ def full(work, v, velocity_file=None):
     L, nu, tend = 60.0, 20.0, 1.9
     if velocity_file:
         rows = np.array(read_rows(velocity_file))
-        nfluid = count_fluid(os.path.join(os.path.dirname(velocity_file), "data.disk"))
         p0 = math.pi
-        t, u = rows[:, 0], rows[:, 1] - p0 / (nfluid * 0.04 + math.pi)
+        t, u = rows[:, 0], rows[:, 1] - p0 / cell_mass(os.path.join(os.path.dirname(velocity_file), "data.disk"),
+                                                       0.2, 2, math.pi)
     else:
         t, u, p0 = simulate(work, L=L, nu=nu, tend=tend)
     ref = lattice_sum(t, p0, L, nu, kmax=300)
