@@ -67,11 +67,6 @@ CELLS = 12                               # bcc cells per side
 BETA_MAX, DT_FACTOR = 3.0, 0.36
 DEFAULT_BETA_MAX, DEFAULT_DT_FACTOR = 1.5, 0.5
 DX = L / (CELLS * 2.0 ** (1.0 / 3.0))
-# the background pressure as a fraction of rho c^2: the drag of the fixed sphere
-# rises with it, 0.897 of Zick & Homsy's at pb 0, 0.948 at 0.05, 0.963 at 0.1,
-# 0.977 at 0.2 (T = 0, results/drag_settings.txt)
-PB_FRACTION = 0.2
-PB = round(PB_FRACTION * sound_speed(DX, dim=3) ** 2, 6)
 SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
@@ -89,7 +84,7 @@ def tracers(atoms, centre):
     return [int(ids[outer][np.argmax(r[outer, k] / norm[outer])]) for k in range(3)]
 
 
-def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=DT_FACTOR, pb=PB):
+def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=DT_FACTOR):
     """Run (or reuse the finished run in work with the same tend) and read it."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.sphere")
@@ -101,7 +96,7 @@ def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=D
     t1, t2, t3 = tracers(atoms, np.full(3, L / 2))
     if not finished_run(work, tend):
         run(SCRIPT, work, dict(data=data, dim=3, L=L, dx=DX, nu=NU, T=KT, tracer=t1, tracer2=t2, tracer3=t3,
-                             tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor, pb=pb),
+                             tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor),
             nprocs=nprocs)
     return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, DX, 3, SPHERE))
 
@@ -175,8 +170,7 @@ def einstein(work):
     """kB T/(eta K_dx), K_dx the drag of a fixed sphere in the same cell at the
     same dx and extrapolation cap (drag3d's T = 0 run, ~6 min, reused when
     finished), and K_dx over the quarter before"""
-    K, K_before, a_dx = drag3d.drag(work, C, PER_SIDE, tend=EINSTEIN_TEND, beta_max=BETA_MAX,
-                                    pb=PB_FRACTION * 10.0 ** 2)      # in.drag3d's c = 10
+    K, K_before, a_dx = drag3d.drag(work, C, PER_SIDE, tend=EINSTEIN_TEND, beta_max=BETA_MAX)
     assert abs(a_dx - 1 / DX) < 1e-9 * a_dx, "drag3d's lattice differs from this case's"
     return KT / (NU * K), K, K_before
 
@@ -188,7 +182,7 @@ def einstein(work):
 THERMAL_DRAG_V, THERMAL_DRAG_BLOCKS, THERMAL_DRAG_SETTLE = 1.5, 14, 2
 
 
-def thermal_einstein(work, pb=PB):
+def thermal_einstein(work):
     """kB T/(eta K_T) and its standard error: K_T the drag of the sphere held
     fixed in the thermal fluid with the Brownian runs' pair settings, cap and
     time step (in.drag3d at kB T = 1, flow driven by a body force g on the
@@ -199,7 +193,7 @@ def thermal_einstein(work, pb=PB):
     total_mass = cell_mass(data, DX, 3, SPHERE)
     g = THERMAL_DRAG_V * NU * drag3d.reference(C) / total_mass
     run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=sound_speed(DX, dim=3),
-                                  T=KT, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=DT_FACTOR, pb=pb,
+                                  T=KT, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=DT_FACTOR,
                                   tend=float(THERMAL_DRAG_BLOCKS), nblk=THERMAL_DRAG_BLOCKS), reuse=True)
     return thermal_drag_diffusion(work, g, total_mass, THERMAL_DRAG_SETTLE)
 
@@ -216,7 +210,7 @@ def quick(work, v):
     equipartition of the sphere's translation and rotation, limits of about 3
     block errors."""
     res = analyse([simulate(os.path.join(work, "quick"), QUICK_TIME, SEEDS[0], teq=0.3,
-                             beta_max=DEFAULT_BETA_MAX, dt_factor=DEFAULT_DT_FACTOR, pb=0.0)], diffusion=False)
+                             beta_max=DEFAULT_BETA_MAX, dt_factor=DEFAULT_DT_FACTOR)], diffusion=False)
     check_equipartition(v, NAME + "-quick", res, references(res["total_mass"]), QUICK_LIMITS)
 
 
@@ -224,12 +218,8 @@ QUICK_TIME = 1.5
 QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors 3-6 % in 1.5 time units
 
 
-def pb_tag(pb=PB):
-    return f"_pb{pb:g}" if pb else ""
-
-
-def run_dir(work, seed, pb=PB):
-    return os.path.join(work, f"seed{seed}_beta{BETA_MAX:g}" + pb_tag(pb))
+def run_dir(work, seed):
+    return os.path.join(work, f"seed{seed}_beta{BETA_MAX:g}")
 
 
 def full(work, v, seeds=SEEDS, tend=TEND):
@@ -251,7 +241,7 @@ def report(work, v, runs, seeds, tend):
     res = analyse(runs)
     ref = references(res["total_mass"])
     D_dx, K_dx, K_before = einstein(os.path.join(work, "drag"))
-    D_T, D_T_se = thermal_einstein(os.path.join(work, "drag-thermal" + pb_tag()))
+    D_T, D_T_se = thermal_einstein(os.path.join(work, "drag-thermal"))
     case = f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau)"
     check_equipartition(v, case, res, ref, dict(v2=3.0, w2=3.0))
     D, D_se = res["D"]

@@ -126,11 +126,10 @@ def settle_time(C, L):
     return 6.0 * (L ** 3 - SPHERE) / series(C) + L * L / (2 * math.pi ** 2) + 26.0
 
 
-def run_dir(work, C, per_side, fluid=FLUID, relax=RELAX, beta_max=None, shape="sphere", pb=BACKGROUND_PRESSURE):
+def run_dir(work, C, per_side, fluid=FLUID, relax=RELAX, beta_max=None, shape="sphere"):
     return os.path.join(work, f"C{C:g}_n{per_side}" + ("" if fluid == "cubic" else "_" + fluid)
                         + (f"_relax{relax:g}" if relax else "") + (f"_beta{beta_max:g}" if beta_max else "")
-                        + ("" if shape == "sphere" else "_" + shape)
-                        + ("" if pb == BACKGROUND_PRESSURE else f"_pb{pb:g}"))
+                        + ("" if shape == "sphere" else "_" + shape))
 
 
 def body_force(C, L):
@@ -138,22 +137,21 @@ def body_force(C, L):
     return 0.01 * series(C) / (L ** 3 - SPHERE)
 
 
-def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX, beta_max=None, shape="sphere",
-         pb=BACKGROUND_PRESSURE):
+def drag(work, C, per_side, tend=None, fluid=FLUID, relax=RELAX, beta_max=None, shape="sphere"):
     """F/(eta V) over the last quarter and the quarter before, and a/dx; tend
     (default settle_time) lengthens a run whose last quarters still drift;
     beta_max replaces the input's cap of the extrapolation (10); shape general
     describes the sphere by its boundary particles' nearest surface points and
     normals (the tangent plane there), curved adds the radius of curvature (the
     osculating sphere there). A finished run of the same settings in work is
-    reused. pb replaces the background pressure."""
-    wd = run_dir(work, C, per_side, fluid, relax, beta_max, shape, pb)
+    reused."""
+    wd = run_dir(work, C, per_side, fluid, relax, beta_max, shape)
     L, dx, data = setup(wd, C, per_side, fluid, surface={"general": "--surface", "curved": "--curvature"}.get(shape))
     if tend is None:
         tend = settle_time(C, L)
     cap = {} if beta_max is None else dict(beta_max=beta_max)
     run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=body_force(C, L), tend=tend,
-                         pb=pb, relax=relax, shape=shape, ncol=7 if shape == "curved" else 6,
+                         pb=BACKGROUND_PRESSURE, relax=relax, shape=shape, ncol=7 if shape == "curved" else 6,
                          **cap), reuse=True)
     return measured(wd, C, dx)
 
