@@ -10,8 +10,11 @@ v_th as T1, nu = 20, where the viscous and the acoustic time step limits meet,
 beta_max 3 (see BETA_MAX), pb 0 (the pair's default). Cost: ~29 time units
 (2500 tau) per hour per core. Re = V_th a/nu = 0.025, Ma = V_th/c = 0.003,
 Sc = nu/D ~ 3 10^4. With these settings the drag of the sphere held fixed is
-11 % below Zick & Homsy's at T = 0 and at kB T = 1 alike (pb auto: 6 %;
-results/drag_settings.txt), so D is expected that much above their value.
+11 % below Zick & Homsy's at T = 0 and at kB T = 1 alike, so D is expected that
+much above their value. A background pressure raises the T = 0 drag but hardly
+the thermal one (pb 0.2 rho c^2: 0.977 and 0.911 of theirs); resolution brings
+it (T = 0, pb 0: 0.963 at a/dx 6.3, 0.980 at 8), at ~13x the cost for a/dx 8
+(results/drag_settings.txt).
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
