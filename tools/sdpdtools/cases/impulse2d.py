@@ -83,19 +83,13 @@ def quick(work, v):
             what="integral of u(t) over t = 0.2 ... 0.6 / periodic-box diffusion theory (L = 20)")
 
 
-def full(work, v, velocity_file=None):
-    """velocity_file: optional velocity.dat of a finished run with these parameters"""
+def full(work, v):
+    """The 60-box run (a finished one in work is reused), checks, results"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     L, nu, tend = 60.0, 20.0, 1.9
-    if velocity_file:
-        rows = np.array(read_rows(velocity_file))
-        p0 = math.pi
-        t, u = rows[:, 0], rows[:, 1] - p0 / cell_mass(os.path.join(os.path.dirname(velocity_file), "data.disk"),
-                                                       0.2, 2, math.pi)
-    else:
-        t, u, p0 = simulate(work, L=L, nu=nu, tend=tend)
+    t, u, p0 = simulate(work, L=L, nu=nu, tend=tend)
     ref = lattice_sum(t, p0, L, nu, kmax=300)
     keep = (t >= FIT[0]) & (t <= FIT[1])
     slope = fit_exponent(t, u, *FIT)
