@@ -54,15 +54,25 @@ def simulate(work, L=30.0, dx=0.2, nu=20.0, c=100.0, V0=1.0, tend=1.5, nprocs=2,
     return rows[:, 0], rows[:, 1] - p0 / cell_mass(data, dx, dim, mass), p0
 
 
-def lattice_sum(t, p0, L, nu, kmax=200, dim=2):
+def lattice_sum(t, p0, L, nu, kmax=200, dim=2, sound=None):
     """u(t) of a diffusing impulse p0 at its origin in a periodic box (rho = 1):
-    the transverse part of each Fourier mode but the mean decays at nu k^2."""
+    the transverse part of each Fourier mode but the mean decays at nu k^2.
+    sound = (c, Gamma) adds the longitudinal part, damped sound waves
+    cos(c k t) exp(-Gamma k^2 t), Gamma = ((2 - 2/dim) nu + zeta/rho)/2."""
     n = 2 * np.pi * np.arange(-kmax, kmax + 1) / L
     k = np.meshgrid(*([n] * dim), indexing="ij")
     k2 = sum(ki * ki for ki in k)
     keep = k2 > 0
-    weight = (1.0 - k[0][keep] ** 2 / k2[keep])
-    return np.array([p0 / L ** dim * np.sum(weight * np.exp(-nu * k2[keep] * tt)) for tt in np.atleast_1d(t)])
+    k2 = k2[keep]
+    along = k[0][keep] ** 2 / k2
+    out = []
+    for tt in np.atleast_1d(t):
+        modes = (1.0 - along) * np.exp(-nu * k2 * tt)
+        if sound:
+            c, gamma = sound
+            modes += along * np.cos(c * np.sqrt(k2) * tt) * np.exp(-gamma * k2 * tt)
+        out.append(p0 / L ** dim * np.sum(modes))
+    return np.array(out)
 
 
 def fit_exponent(t, u, lo, hi):
