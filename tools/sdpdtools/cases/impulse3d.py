@@ -22,11 +22,18 @@ sphere; 592 704 sites), c = 5 (nu/(a c) = 0.2 as B2's 2D nu = 20, c = 100;
 the time step is at the viscous limit), V0 = 0.05 (Re 0.05, Ma 0.01). The fit
 window is t = 6 ... 14 a^2/nu (two acoustic periods), where the transverse
 lattice sum is 0.92 ... 0.71 of the unbounded tail and itself has the exponent
--1.80. 2390 steps, ~40 min on 2 ranks.
+-1.80. 2390 steps, 43 min on 1 rank.
 Checks: the exponent of the measured tail with the box's share removed,
 u(t) - [full theory - unbounded tail](t), fitted over the window, within 10 %
 of -3/2 (validation.md); the time integral of u over the window within 5 % of
-the full theory's; printed: the exponent of u itself beside the theory's.
+the full theory's; printed: the exponent of u itself beside the theory's, and
+t (1 - u/theory), constant if u misses the leading-order tail by the next
+order (a^2/(nu t) relative).
+Measured (session 15): exponent -1.441 (3.9 %); integral 0.949 of the theory's
+(5.07 %, just beyond the limit): u = theory (1 - b a^2/(nu t)) with b = 0.43 ...
+0.48 from t = 4 to 11, the sphere's approach to the point-impulse tail, which
+at t = 6 ... 14 still costs 3 ... 8 %. The sound term removes the +-15 %
+modulation.
 """
 import math
 import os
@@ -92,6 +99,14 @@ def full(work, v):
     ratio = np.trapz(u[keep], t[keep]) / np.trapz(S[keep], t[keep])
     v.check(NAME, float(ratio), 1.0, 5.0,
             what=f"integral of u(t) over t = {FIT[0]:g} ... {FIT[1]:g} / the periodic theory's (with sound)")
+    deficit = []
+    for centre in (4.0, 8.0, 12.0):
+        bin_ = (t > centre - 0.5) & (t < centre + 0.5)
+        deficit.append(centre * (1 - np.trapz(u[bin_], t[bin_]) / np.trapz(S[bin_], t[bin_])))
+    print(f"{NAME}: t (1 - u/theory) over unit bins at t = 4, 8, 12: "
+          + ", ".join(f"{b:.3f}" for b in deficit)
+          + " (constant: u approaches the leading-order tail as 1 - b a^2/(nu t), the next order t^-5/2; "
+            "information)", flush=True)
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "impulse3d.dat"), "w") as f:
         f.write(f"# L {L:g} a/dx {PER_SIDE / L:g} nu {NU:g} c {C_SOUND:g}; per unit V0\n"
