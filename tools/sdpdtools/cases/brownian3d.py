@@ -13,8 +13,8 @@ Sc = nu/D ~ 3 10^4. With these settings the drag of the sphere held fixed is
 11 % below Zick & Homsy's at T = 0 and at kB T = 1 alike, so D is expected that
 much above their value. A background pressure raises the T = 0 drag but hardly
 the thermal one (pb 0.2 rho c^2: 0.977 and 0.911 of theirs); resolution brings
-it (T = 0, pb 0: 0.963 at a/dx 6.3, 0.980 at 8), at ~13x the cost for a/dx 8
-(results/drag_settings.txt).
+the T = 0 drag to it (pb 0: 0.963 at a/dx 6.3, 0.980 at 8) but not the thermal
+one (0.905 at a/dx 6.3; results/drag_settings.txt).
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
