@@ -44,5 +44,9 @@ try:
 except RuntimeError as exc:
     refused = "still active" in str(exc)
 expect(refused and runs() == 4, f"a run active in the folder: refused {refused}, {runs()} runs (4)")
-os.remove(os.path.join(work, "log.lammps.pid"))
+# an empty pid file (a run killed while it wrote it) is stale, not a lock
+with open(os.path.join(work, "log.lammps.pid"), "w") as f:
+    f.write("")
+lammps.run(script, work, dict(x=3))
+expect(runs() == 5, f"an empty pid file: {runs()} runs (5)")
 finish("run_reuse")

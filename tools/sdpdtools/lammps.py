@@ -66,11 +66,13 @@ def guard_active_run(pidpath):
     there (pidpath, LOG.pid, names it): the new run would overwrite its output."""
     if not os.path.exists(pidpath):
         return
-    pid = int(open(pidpath).read() or 0)
     try:
+        pid = int(open(pidpath).read())
+        if pid <= 0:                # kill(0, ...) would probe this process group
+            return
         os.kill(pid, 0)
     except (OSError, ValueError):
-        return                      # a stale file of a run that was killed
+        return                      # a stale or unreadable file of a run that was killed
     raise RuntimeError(f"a LAMMPS run is still active in {os.path.dirname(pidpath)} (process {pid}); "
                        "wait for it or stop it first")
 
