@@ -66,8 +66,8 @@ def run_case(work, L, per_side, tend, nprocs=2):
 
 def quick(work, v):
     """L = 9 (a/dx 4.2) up to t = 5.4 (~1.5 min on 2 ranks): the integral of u
-    over one acoustic period (t = 3.6 ... 5.4) against the periodic lattice
-    sum, 15 % (a regression check of the 3D set-up: before t ~ 3 the sphere's
+    over one acoustic period (t = 3.6 ... 5.4) against the periodic theory
+    with sound, 15 % (a regression check of the 3D set-up: before t ~ 3 the sphere's
     start-up keeps u below the point-impulse theory; measured 0.862)."""
     box = 9.0
     t, u, p0 = run_case(os.path.join(work, "quick"), box, 38, 5.4)
