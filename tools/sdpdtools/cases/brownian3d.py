@@ -32,6 +32,10 @@ Checks, each with a standard error from block averages pooled over the runs
 - D (slope of the time-origin averaged MSD over 4 ... 12 tau, as T1) against
   kB T/(6 pi eta a lambda), lambda Zick & Homsy's periodic-array drag factor
   (drag3d.reference), 3 %, with its standard error, which must be below 3 %;
+- D against the same with the viscosity the thermal fluid actually has,
+  eta_eff, measured without the sphere in Kolmogorov flow (fluid_viscosity),
+  3 %: Stokes-Einstein as a rheologist would test it, with the viscosity
+  measured rather than the one put in;
 - D against the Einstein relation with the drag K_dx this model has at the same
   dx (a T = 0 drag run, drag3d's), 3 standard errors: the thermal scheme alone;
 - D against the Einstein relation with the drag K_T of the sphere held fixed in
@@ -204,6 +208,24 @@ def thermal_einstein(work):
     return thermal_drag_diffusion(work, g, total_mass, THERMAL_DRAG_SETTLE)
 
 
+KOLMOGOROV = os.path.join(TOP, "examples", "validation", NAME, "in.kolmogorov")
+# the fluid alone in Kolmogorov flow: 1-unit windows, the first dropped (the
+# flow settles in 1/(nu k^2) = 0.01); body force amplitude g as in.kolmogorov's
+VISC_TEND, VISC_SETTLE, VISC_G, VISC_SEED = 6, 1, 131.6, 4321
+
+
+def fluid_viscosity(work):
+    """The shear viscosity nu_eff = g/(U k^2) of the thermal fluid of the runs,
+    without the sphere (in.kolmogorov: the same bcc cell, kB T, pair settings and
+    time step, driven by g sin(k y)), mean and standard error over 1-unit
+    windows (~25 min on one core, reused when finished)"""
+    run(KOLMOGOROV, work, dict(T=KT, nu=NU, g=VISC_G, cell=L / CELLS, dtfactor=DT_FACTOR, seed=VISC_SEED,
+                               tend=VISC_TEND, nblk=VISC_TEND), reuse=True)
+    amp = np.array(read_rows(os.path.join(work, "amp.dat")))[VISC_SETTLE:, 1]
+    nus = VISC_G / (amp * (2 * math.pi / L) ** 2)
+    return nus.mean(), nus.std(ddof=1) / math.sqrt(len(nus))
+
+
 def check_equipartition(v, case, res, ref, limits):
     for key, what in (("v2", "<V_x^2>, Maxwell-Boltzmann with the full sphere mass"),
                       ("w2", "<omega_x^2>, equipartition with the full sphere inertia 2/5 M a^2")):
@@ -229,7 +251,8 @@ def run_dir(work, seed):
 
 
 def full(work, v, seeds=SEEDS, tend=TEND):
-    """One run per seed (~2 h each on one core), a T = 0 drag run (~6 min);
+    """One run per seed (~2 h each on one core), a T = 0 drag run (~6 min), the
+    thermal drag run (~30 min) and the fluid's viscosity (~25 min);
     PASS/FAIL as the module's doc says; results/ gets summary, brownian3d.dat
     and a plot. The seeds run one after the other here; to use one core each,
     run simulate(run_dir(WORK/brownian3d, N), TEND, N) per seed first, then
@@ -248,11 +271,17 @@ def report(work, v, runs, seeds, tend):
     ref = references(res["total_mass"])
     D_dx, K_dx, K_before = einstein(os.path.join(work, "drag"))
     D_T, D_T_se = thermal_einstein(os.path.join(work, "drag-thermal"))
+    nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity"))
+    D_eff = ref["D"] * NU / nu_eff
     case = f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau)"
     check_equipartition(v, case, res, ref, dict(v2=3.0, w2=3.0))
     D, D_se = res["D"]
     v.check(case, D, ref["D"], 3.0, fmt=".5g",
             what=f"D (+- {100 * D_se / D:.2g}%) vs kB T/(6 pi eta a lambda), lambda of Zick & Homsy at C = {C:.4f}")
+    se_eff = math.hypot(D_se / D, nu_se / nu_eff)
+    v.check(case, D, D_eff, 3.0, fmt=".5g",
+            what=f"D vs kB T/(6 pi eta_eff a lambda), eta_eff = {nu_eff:.4g} +- {100 * nu_se / nu_eff:.2g}% the "
+                 f"thermal fluid's own viscosity (in.kolmogorov; input {NU:g}), combined s.e. {100 * se_eff:.2g}%")
     v.check_abs(case, D_se / D, 0.03, what="relative standard error of D (validation: below 3 %)")
     v.check(case, D, D_dx, 300 * D_se / D, fmt=".5g",
             what=f"D vs the Einstein relation with this model's drag, kB T/(eta K_dx), K_dx/K_ZH = "
@@ -272,6 +301,8 @@ def report(work, v, runs, seeds, tend):
                 f"tau = {TAU:.5g}\n# quantity  measured  standard_error  reference\n")
         for key, refval in (("D", ref["D"]), ("Dr", ref["Dr_free"]), ("v2", ref["v2"]), ("w2", ref["w2"])):
             f.write(f"{key} {res[key][0]:.6g} {res[key][1]:.3g} {refval:.6g}\n")
+        f.write(f"D_ZH_nu_eff {D_eff:.6g} {D_eff * nu_se / nu_eff:.3g} {D_eff:.6g}\nnu_eff {nu_eff:.6g} "
+                f"{nu_se:.3g} {NU:g}\n")
         f.write(f"D_einstein_Kdx {D_dx:.6g} 0 {D_dx:.6g}\nD_einstein_KT {D_T:.6g} {D_T_se:.3g} {D_T:.6g}\n"
                 f"kurtosis {res['kurt']:.4f} 0 3\n")
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
@@ -280,6 +311,7 @@ def report(work, v, runs, seeds, tend):
         axes[0].plot(lags / TAU, m / 6, label=f"seed {seed}")
         axes[1].plot(lags / TAU, mr / 6, label=f"seed {seed}")
     axes[0].plot(lags / TAU, ref["D"] * lags, "k--", label="kB T t/(6 pi eta a lambda), Zick & Homsy")
+    axes[0].plot(lags / TAU, D_eff * lags, "r--", label="the same with eta_eff of the thermal fluid")
     axes[0].plot(lags / TAU, D_dx * lags, "k:", label="kB T t/(eta K_dx), K_dx at T = 0")
     axes[0].plot(lags / TAU, D_T * lags, "k-.", label="kB T t/(eta K_T), K_T in the thermal fluid")
     axes[1].plot(lags / TAU, ref["Dr_free"] * lags, "k:", label="kB T t/(8 pi eta a^3), unbounded")
