@@ -99,8 +99,8 @@ set_tests_properties(plugin:load PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # ---- validation, quick forms (tools/validate --quick CASE) ----------------------
-foreach(case tgv2d shearwave3d thermal momentum decomposition channel drag2d drag3d torque2d brownian brownian3d impulse2d impulse3d jeffery2d
-             bodies_mpi squeeze3d squeeze2d lubrication_mpi two_disks)
+foreach(case tgv2d shearwave3d thermal momentum decomposition channel drag2d drag3d torque2d brownian brownian3d wall3d impulse2d impulse3d
+             jeffery2d bodies_mpi squeeze3d squeeze2d lubrication_mpi two_disks)
   add_test(NAME validate-quick:${case}
            COMMAND /usr/bin/python3 ${SDPD_DIR}/tools/validate --quick ${case}
                    --work ${CMAKE_CURRENT_BINARY_DIR}/validate-quick)
