@@ -56,6 +56,7 @@ import numpy as np
 
 from ..lammps import TOP, read_fix_ave_time, run
 from ..report import results_dir, save_png
+from .squeeze3d import at_gap
 
 NAME = "wall3d"
 SUMMARY = "T3 at T = 0: a sphere near a wall, friction along and normal to it vs Faxen and Brenner"
@@ -111,11 +112,6 @@ def wall_run(work, box, s0, s1, nprocs=2):
     run(SCRIPT, work, dict(data=data, dx=DX, Ly=box[1], s0=s0, s1=s1, c=C_SOUND), nprocs=nprocs, reuse=True)
     rows = read_fix_ave_time(os.path.join(work, "wall.dat"))
     return rows[:, 1], rows[:, 2], rows[:, 3]
-
-
-def at_gap(gaps, values, s):
-    """values at gap s, interpolated (the gap decreases in time)"""
-    return float(np.interp(s, gaps[::-1], values[::-1]))
 
 
 def quick(work, v):
