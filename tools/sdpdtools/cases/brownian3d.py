@@ -16,8 +16,10 @@ the thermal one (pb 0.2 rho c^2: 0.977 and 0.911 of theirs); resolution brings
 the T = 0 drag to it (pb 0: 0.963 at a/dx 6.3, 0.980 at 8) but not the thermal
 one (0.905 at a/dx 6.3). About half the thermal deficit is the fluid's own
 viscosity: 0.94 of the input in Kolmogorov flow at kB T = 1 (in.kolmogorov;
-results/drag_settings.txt); Zick & Homsy's D taken with that viscosity is within
-0.1 % of the one-seed D of results/summary.txt.
+results/drag_settings.txt), measured by fluid_viscosity as a step of the case.
+Two seeds (results/summary.txt): D is 2 % above the Einstein value with the
+thermal drag, 7 % above Zick & Homsy's with the measured viscosity, 14 % above
+it with the input one (one seed had agreed with the measured-viscosity value).
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
