@@ -44,9 +44,12 @@ the upper wall over 0.45 <= s <= 1.5 (FAIL at 5 %), and within 1-4 % of
 Brenner's single-wall value over the same range (-7 % at 0.3 a). With c = 20
 it was 1-6 % lower still, more so the narrower the gap. lambda_par is
 1.9-11 % above Faxen's single-wall value from s = 1.5 down to 0.5 and within
-3 % below that. Whether the 6-8 % deficit is the model's or the reference's
-(the first reflection from the upper wall, no lateral images) needs a wider
-and taller box (16 x 20 x 16 is ~8x the cost).
+3 % below that. The lateral images are not small: the same run in a 6 x 10 x 6 box
+(wall_run(W, (6, 10, 6), S0, S1)) gives lambda_perp +10.8 % (s = 1.5), +7.1 %
+(1.0), +2.9 % (0.5) above the 8-box's, so the 8-box values hold a positive
+image part of that order, and the isolated sphere's friction is further below
+the reference than the check says. Settling it needs wider boxes (12 and 16
+across, 2.3x and 4x the cost) and a taller one for the upper wall.
 """
 import math
 import os
