@@ -8,20 +8,22 @@ once, from s = S0 to S1, without rotating (in.wall3d), and lambda = F/(6 pi
 eta a V) per direction. Stokes flow is linear and the mirror x -> -x forbids
 a cross term, so one run gives both. What is reduced: no thermal noise, so
 the step from lambda to D is the Einstein relation D = kB T/(6 pi eta a
-lambda), which T1 and T2 test on their own (in the thermal fluid it holds with
-the fluid's measured viscosity, brownian3d).
+lambda), which T1 and T2 test on their own (in brownian3d D is within 2 % of
+the Einstein value with the drag measured in the same thermal fluid).
 
 References: Brenner's (1961) exact series for lambda_perp and Faxen's series
 for lambda_par (validation.md; Faxen's is that of a sphere translating without
-rotating, as here, and good to a few per cent down to s ~ 0.5 a). The channel
+rotating, as here, an expansion in a/(a + s) that loses accuracy as the gap
+closes). The channel
 is closed by a second wall at y = Ly; its effect is added by linear
 superposition, lambda = lambda(s) + lambda(s_top) - 1 with s_top = Ly - 2a - s
 (the first reflection; +0.16 ... +0.19 normal to the wall, +0.07 ... +0.09
 along it), and both columns are printed. The periodic images along the wall
 (box 8 a) are not in the reference:
-- normal to the wall they are screened in a slit, except for the backflow: the
-  volume the sphere sweeps must pass up through the cell, a mean upflow of
-  V pi a^2/(Lx Lz) = 0.05 V against the sphere (+5 %, printed, not added);
+- normal to the wall a force is screened in a slit, but the volume the sphere
+  sweeps must pass up through the cell, a mean upflow of V pi a^2/(Lx Lz) =
+  0.05 V against the sphere (~+5 %, not added; the images measured below are
+  larger than that);
 - along the wall the fluid needs a condition far away. Left free, the sphere
   drags a plug flow through the periodic channel (lambda_par 25-30 % low in a
   6^3 box); in.wall3d removes the fluid's mean velocity instead (fix
