@@ -165,7 +165,8 @@ def full(work, v):
         ax.plot(s_th, [1 / channel(form, s, Ly) for s in s_th], "k--", label="+ upper wall (superposed)")
         ax.plot(gaps, 1 / values, "r-", lw=1, label="SDPD, T = 0 (D/D0 = 1/lambda)")
         ax.axvline(RC / 2, color="grey", lw=0.8)
-        ax.axvspan(S1, 1.5, color="0.93")
+        if values is perp:                      # the checked range
+            ax.axvspan(min(CHECK_GAPS), max(CHECK_GAPS), color="0.93")
         ax.text(RC / 2 * 1.02, 0.05, "r_c/2", color="grey")
         ax.set_xlabel("gap s / a")
         ax.set_ylabel("D / D0 = 1 / lambda")
