@@ -226,6 +226,11 @@ add_test(NAME tools:stokes_channel
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stokes_channel.py ${SDPD_DIR}/tools)
 set_tests_properties(tools:stokes_channel PROPERTIES PASS_REGULAR_EXPRESSION "stokes_channel: OK")
 
+# ---- the periodic-slit point-force reference of wall3d (T3)
+add_test(NAME tools:slit_stokes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_slit_stokes.py ${SDPD_DIR}/tools)
+set_tests_properties(tools:slit_stokes PROPERTIES PASS_REGULAR_EXPRESSION "slit_stokes: OK")
+
 # ---- form B's viscosity on a sheared lattice (the reference of channel's wall-stress check)
 add_test(NAME tools:lattice_viscosity
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lattice_viscosity.py ${SDPD_DIR}/tools)
