@@ -14,44 +14,43 @@ the Einstein value with the drag measured in the same thermal fluid).
 References: Brenner's (1961) exact series for lambda_perp and Faxen's series
 for lambda_par (validation.md; Faxen's is that of a sphere translating without
 rotating, as here, an expansion in a/(a + s) that loses accuracy as the gap
-closes). The channel
-is closed by a second wall at y = Ly; its effect is added by linear
-superposition, lambda = lambda(s) + lambda(s_top) - 1 with s_top = Ly - 2a - s
-(the first reflection; +0.16 ... +0.19 normal to the wall, +0.07 ... +0.09
-along it), and both columns are printed. The periodic images along the wall
-(box 8 a) are not in the reference:
-- normal to the wall a force is screened in a slit, but the volume the sphere
-  sweeps must pass up through the cell, a mean upflow of V pi a^2/(Lx Lz) =
-  0.05 V against the sphere (~+5 %, not added; the images measured below are
-  larger than that);
-- along the wall the fluid needs a condition far away. Left free, the sphere
-  drags a plug flow through the periodic channel (lambda_par 25-30 % low in a
-  6^3 box); in.wall3d removes the fluid's mean velocity instead (fix
-  momentum: zero net flux, as next to one wall), which puts a backflow in its
-  place. Neither is the isolated sphere, so lambda_par is printed and
-  plotted, not checked.
+closes, so lambda_par is checked from s = 0.6 a). Both are for one wall and
+fluid at rest far away. The simulated sphere is in a channel closed by a
+second wall at y = Ly and periodic along x and z (period L), and in.wall3d
+holds the fluid's mean velocity at zero (fix momentum: without it the sphere
+drags a plug flow through the periodic channel, lambda_par 25-30 % low in a
+6^3 box). The reference adds, to the exact single-wall value, the upper wall,
+the periodic images and the zero-flux condition at the level of the first
+reflection, treating the sphere as a point force in the periodic slit
+(slit_stokes.py, a lattice sum of the exact per-wavevector Stokes solutions
+between the walls):
+- normal to the walls the upper wall is screened by the lower one: it adds
+  only +0.01 ... +0.02 to lambda_perp here, not the +0.16 ... +0.19 of adding
+  its own Brenner term (linear superposition, printed as information). The
+  images, on the other hand, are large in small boxes: +0.6 % (L 12), +6 %
+  (L 8), +20 % (L 6) at s = 1.5 a, decaying exponentially once L exceeds Ly;
+- along the walls the images and the backflow of the zero flux raise
+  lambda_par by ~17 % at s = 1.5 a in the 8-box, and the far field is
+  algebraic (Hele-Shaw), so no affordable box is free of it.
+The point-force step carries the first reflection's error, O(a/d)^3 relative
+to a correction that is itself small at the distance d of the upper wall and
+the images.
+
+Checks: lambda_perp within 5 % of the box reference at s = 0.45 (r_c/2), 0.6,
+0.8, 1.0, 1.5 and lambda_par at 0.6, 0.8, 1.0, 1.5, in the 8 x 10 x 8 box;
+and the images themselves: three more widths (6, 7, 12; 8 is the main run),
+and the measured ratio lambda(L 6)/lambda(L 12) at s = 1.0 and 1.5 against the
+reference's, within 3 %.
 
 Setup: box 8 x 10 x 8, dx 0.2 (h 0.3, r_c 0.9), cubic fluid, eta 10, c 60
 (C_SOUND), V 0.5 (Re = V a/nu = 0.05, Ma 0.008), beta_max 10 (squeeze3d's B4 setting),
-pb 0, T = 0; ~96 000 particles, ~7900 steps from s = 2.5 to 0.3 (~17 min on
-2 ranks). The flow needs ~1 time unit (the channel's viscous time H^2/(pi^2
-nu)) to settle after the start, in which the gap closes by 0.5, so the checks
-start at s = 1.5.
+pb 0, T = 0; ~96 000 particles, ~7900 steps from s = 2.5 to 0.3 (31 min on
+one core; the 6-, 7- and 12-wide boxes 17, 24 and ~70 min). The flow needs
+~1 time unit (the channel's viscous time H^2/(pi^2 nu)) to settle after the
+start, in which the gap closes by 0.5, so the checks start at s = 1.5.
 
-Checks: lambda_perp within 5 % of Brenner's plus the upper wall at s = 0.45
-(r_c/2), 0.6, 0.8, 1.0, 1.5; both factors printed down to 0.3.
-
-Measured (session 16, results/): lambda_perp is 5.7-8.0 % below Brenner's plus
-the upper wall over 0.45 <= s <= 1.5 (FAIL at 5 %), and within 1-4 % of
-Brenner's single-wall value over the same range (-7 % at 0.3 a). With c = 20
-it was 1-6 % lower still, more so the narrower the gap. lambda_par is
-1.9-11 % above Faxen's single-wall value from s = 1.5 down to 0.5 and within
-3 % below that. The lateral images are not small: the same run in a 6 x 10 x 6 box
-(wall_run(W, (6, 10, 6), S0, S1)) gives lambda_perp +10.8 % (s = 1.5), +7.1 %
-(1.0), +2.9 % (0.5) above the 8-box's, so the 8-box values hold a positive
-image part of that order, and the isolated sphere's friction is further below
-the reference than the check says. Settling it needs wider boxes (12 and 16
-across, 2.3x and 4x the cost) and a taller one for the upper wall.
+Measured: see results/summary.txt (session 17 onwards; sessions 16's
+numbers against linear superposition, 6-8 % low, were mostly the reference).
 """
 import math
 import os
@@ -61,6 +60,7 @@ import numpy as np
 
 from ..lammps import TOP, read_fix_ave_time, run
 from ..report import results_dir, save_png
+from .. import slit_stokes
 from .squeeze3d import at_gap
 
 NAME = "wall3d"
@@ -75,7 +75,10 @@ DX, RC = 0.2, 0.9
 C_SOUND = 60.0
 S0, S1 = 2.5, 0.3
 BOX = (8.0, 10.0, 8.0)
-CHECK_GAPS = (0.45, 0.6, 0.8, 1.0, 1.5)
+CHECK_GAPS = dict(perp=(0.45, 0.6, 0.8, 1.0, 1.5), par=(0.6, 0.8, 1.0, 1.5))
+# the images: more widths, and lambda(narrowest)/lambda(widest) against the reference's
+WIDTHS = (6.0, 7.0, 12.0)
+IMAGE_GAPS, IMAGE_LIMIT = (1.0, 1.5), 3.0
 PRINT_GAPS = (2.0, 1.5, 1.2, 1.0, 0.8, 0.6, 0.5, 0.45, 0.4, 0.35, 0.3)
 LIMIT = 5.0
 
@@ -102,8 +105,19 @@ def faxen_par(s, a=1.0):
 
 
 def channel(form, s, Ly):
-    """form at gap s from the lower wall plus the first reflection from the upper one"""
+    """form at gap s from the lower wall plus the upper wall's own term, by
+    linear superposition (information only: the lower wall screens the upper
+    one, see slit_stokes)"""
     return form(s) + form(Ly - 2.0 - s) - 1.0
+
+
+SINGLE_WALL = dict(perp=brenner_perp, par=faxen_par)
+
+
+def reference(s, box, direction):
+    """lambda at gap s in the periodic channel box (Lx = Lz): the single-wall
+    value plus the upper wall, the images and the zero flux (slit_stokes)"""
+    return slit_stokes.lambda_box(SINGLE_WALL[direction](s), s, box[1], box[0], direction)
 
 
 def wall_run(work, box, s0, s1, nprocs=2):
@@ -121,56 +135,114 @@ def wall_run(work, box, s0, s1, nprocs=2):
 
 def quick(work, v):
     """Box 6 x 6 x 6, from s = 1.2 a to 0.45 a (~2 min on 2 ranks): the mean
-    ratio of lambda_perp to Brenner's plus the upper wall over 0.5 <= s <= 0.8,
-    within 15 % (the smaller box's images and the shorter settling; set after
-    a first run with c = 20 gave 0.878; with c = 60: 0.913). A regression check:
-    the validation is full()."""
+    ratio of lambda_perp to the box's reference over 0.5 <= s <= 0.8, within
+    10 % (the shorter settling, and the point-force corrections are rougher
+    in this box: upper wall and images 3-4 a away; measured 0.924 with
+    c = 60, limit set after that run). A regression check: the validation is
+    full()."""
     box = (6.0, 6.0, 6.0)
     gaps, _, perp = wall_run(work, box, 1.2, 0.45)
     keep = (gaps >= 0.5) & (gaps <= 0.8)
-    ratio = float(np.mean([x / channel(brenner_perp, s, box[1]) for s, x in zip(gaps[keep], perp[keep])]))
-    v.check(NAME + "-quick", ratio, 1.0, 15.0,
-            what="lambda_perp / Brenner's (+ upper wall), mean over 0.5 <= s/a <= 0.8 (box 6^3)")
+    ratio = float(np.mean([x / reference(s, box, "perp") for s, x in zip(gaps[keep], perp[keep])]))
+    v.check(NAME + "-quick", ratio, 1.0, 10.0,
+            what="lambda_perp / the box's reference, mean over 0.5 <= s/a <= 0.8 (box 6^3)")
 
 
-def full(work, v):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    gaps, par, perp = wall_run(os.path.join(work, "run"), BOX, S0, S1)
+def check_main_box(v, gaps, lam):
+    """The checks in BOX at CHECK_GAPS, and every PRINT_GAPS point with the
+    single-wall and superposition ratios as information."""
     Ly = BOX[1]
     for s in PRINT_GAPS:
         row = []
-        for values, form, name in ((par, faxen_par, "par"), (perp, brenner_perp, "perp")):
-            measured, ref = at_gap(gaps, values, s), channel(form, s, Ly)
-            if s in CHECK_GAPS and name == "perp":
+        for direction in ("par", "perp"):
+            form, measured = SINGLE_WALL[direction], at_gap(gaps, lam[direction], s)
+            ref = reference(s, BOX, direction)
+            if s in CHECK_GAPS[direction]:
                 v.check(NAME, measured, ref, LIMIT, fmt=".4g",
-                        what=f"lambda_{name} at s = {s} a (reference + upper wall at {Ly - 2 - s:g} a)")
-            row.append(f"lambda_{name} {measured:.4g}: single wall {form(s):.4g} ({measured / form(s):.3f}), "
-                       f"with the upper wall {ref:.4g} ({measured / ref:.3f})")
+                        what=f"lambda_{direction} at s = {s} a vs {form.__name__} + upper wall + images "
+                             f"(box {BOX[0]:g} x {Ly:g} x {BOX[2]:g}, point force)")
+            row.append(f"lambda_{direction} {measured:.4g}: box reference {ref:.4g} ({measured / ref:.3f}), "
+                       f"single wall {form(s):.4g} ({measured / form(s):.3f}), "
+                       f"+ upper wall superposed {channel(form, s, Ly):.4g} ({measured / channel(form, s, Ly):.3f})")
         print(f"{NAME} s = {s} a: " + "; ".join(row) + " (information)", flush=True)
+
+
+def check_images(v, runs):
+    """Measured over reference per width (information), and the images'
+    size: lambda_perp in the narrowest box over the widest, measured vs reference."""
+    for L in sorted(runs):
+        gaps, lam = runs[L]
+        box = (L, BOX[1], L)
+        parts = [f"{d} {at_gap(gaps, lam[d], s) / reference(s, box, d):.3f}"
+                 for s in (1.5, 1.0, 0.8, 0.6) for d in ("perp", "par")]
+        print(f"{NAME} box {L:g}: measured / reference at s = 1.5, 1.0, 0.8, 0.6: " + ", ".join(parts) +
+              " (information)", flush=True)
+    narrow, wide = min(runs), max(runs)
+    for s in IMAGE_GAPS:
+        (g_n, lam_n), (g_w, lam_w) = runs[narrow], runs[wide]
+        measured = at_gap(g_n, lam_n["perp"], s) / at_gap(g_w, lam_w["perp"], s)
+        ref = reference(s, (narrow, BOX[1], narrow), "perp") / reference(s, (wide, BOX[1], wide), "perp")
+        v.check(NAME, measured, ref, IMAGE_LIMIT, fmt=".4f",
+                what=f"images: lambda_perp(L {narrow:g}) / lambda_perp(L {wide:g}) at s = {s} a vs the point-force "
+                     "reference's")
+
+
+def full(work, v):
+    """The main box (31 min on one core) and the other widths (6, 7, 12: ~2 h
+    more); checks as the module's doc says; results/ gets wall3d.dat and wall3d.png."""
+    runs = {}
+    for L in sorted((BOX[0],) + WIDTHS):
+        box = (L, BOX[1], L)
+        folder = "run" if L == BOX[0] else f"box{L:g}"
+        gaps, par, perp = wall_run(os.path.join(work, folder), box, S0, S1)
+        runs[L] = (gaps, dict(par=par, perp=perp))
+    check_main_box(v, *runs[BOX[0]])
+    check_images(v, runs)
+    write_results(runs)
+
+
+def write_results(runs):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    gaps, lam = runs[BOX[0]]
+    Ly = BOX[1]
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "wall3d.dat"), "w") as f:
-        f.write(f"# sphere near a wall, box {BOX}, dx {DX}; gap/a  lambda_par: measured faxen faxen+upper  "
-                "lambda_perp: measured brenner brenner+upper\n")
+        f.write(f"# sphere near a wall, box {BOX}, dx {DX}; gap/a, then for lambda_par and lambda_perp: measured, "
+                "single wall (Faxen, Brenner), box reference (+ upper wall + images, point force)\n")
         for k in range(0, len(gaps), 5):
             s = gaps[k]
-            f.write(f"{s:.5g} {par[k]:.5g} {faxen_par(s):.5g} {channel(faxen_par, s, Ly):.5g} "
-                    f"{perp[k]:.5g} {brenner_perp(s):.5g} {channel(brenner_perp, s, Ly):.5g}\n")
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.6))
-    s_th = np.linspace(S1, S0, 200)
-    for ax, values, form, name in ((axes[0], par, faxen_par, "parallel, Faxen"),
-                                   (axes[1], perp, brenner_perp, "perpendicular, Brenner")):
+            cols = [f"{lam[d][k]:.5g} {SINGLE_WALL[d](s):.5g} {reference(s, BOX, d):.5g}" for d in ("par", "perp")]
+            f.write(f"{s:.5g} " + " ".join(cols) + "\n")
+    fig, axes = plt.subplots(1, 3, figsize=(17, 4.6))
+    s_th = np.linspace(S1, S0, 80)
+    for ax, d, name in ((axes[0], "par", "parallel, Faxen"), (axes[1], "perp", "perpendicular, Brenner")):
+        form = SINGLE_WALL[d]
         ax.plot(s_th, [1 / form(s) for s in s_th], "k-", label=f"{name}, one wall")
-        ax.plot(s_th, [1 / channel(form, s, Ly) for s in s_th], "k--", label="+ upper wall (superposed)")
-        ax.plot(gaps, 1 / values, "r-", lw=1, label="SDPD, T = 0 (D/D0 = 1/lambda)")
+        ax.plot(s_th, [1 / reference(s, BOX, d) for s in s_th], "k--",
+                label=f"+ upper wall + images, box {BOX[0]:g} (point force)")
+        ax.plot(s_th, [1 / channel(form, s, Ly) for s in s_th], "k:", lw=0.8, label="+ upper wall superposed")
+        ax.plot(gaps, 1 / lam[d], "r-", lw=1, label="SDPD, T = 0 (D/D0 = 1/lambda)")
+        ax.axvspan(min(CHECK_GAPS[d]), max(CHECK_GAPS[d]), color="0.93")
         ax.axvline(RC / 2, color="grey", lw=0.8)
-        if values is perp:                      # the checked range
-            ax.axvspan(min(CHECK_GAPS), max(CHECK_GAPS), color="0.93")
         ax.text(RC / 2 * 1.02, 0.05, "r_c/2", color="grey")
         ax.set_xlabel("gap s / a")
         ax.set_ylabel("D / D0 = 1 / lambda")
         ax.set_ylim(0, 1)
         ax.set_title(f"sphere near a wall, {name}", fontsize=9)
         ax.legend(fontsize=8)
+    ax = axes[2]
+    for L in sorted(runs):
+        g, lm = runs[L]
+        pick = slice(0, len(g), 20)
+        for d, style in (("perp", "-"), ("par", "--")):
+            ratio = [x / reference(s, (L, Ly, L), d) for s, x in zip(g[pick], lm[d][pick])]
+            ax.plot(g[pick], ratio, style, label=f"L {L:g}, {d}")
+    ax.axhspan(1 - LIMIT / 100, 1 + LIMIT / 100, color="0.93")
+    ax.axvline(RC / 2, color="grey", lw=0.8)
+    ax.set_xlabel("gap s / a")
+    ax.set_ylabel("lambda measured / box reference")
+    ax.set_title(f"every width L x {Ly:g} x L against its own reference", fontsize=9)
+    ax.legend(fontsize=7, ncol=2)
     save_png(fig, os.path.join(out_dir, "wall3d.png"))
