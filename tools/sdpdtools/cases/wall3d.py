@@ -74,6 +74,7 @@ DX, RC = 0.2, 0.9
 # c = 60 costs nothing, as the viscous limit sets the step
 C_SOUND = 60.0
 S0, S1 = 2.5, 0.3
+SETTLED = 2.0          # the flow has settled from the start by this gap
 BOX = (8.0, 10.0, 8.0)
 CHECK_GAPS = dict(perp=(0.45, 0.6, 0.8, 1.0, 1.5), par=(0.6, 0.8, 1.0, 1.5))
 # the images: more widths, and lambda(narrowest)/lambda(widest) against the reference's
@@ -233,13 +234,14 @@ def write_results(runs):
         ax.set_title(f"sphere near a wall, {name}", fontsize=9)
         ax.legend(fontsize=8)
     ax = axes[2]
-    for L in sorted(runs):
+    for L, colour in zip(sorted(runs), ("C0", "C1", "C2", "C3", "C4")):
         g, lm = runs[L]
-        pick = slice(0, len(g), 20)
+        pick = np.flatnonzero(g <= SETTLED)[::10]      # after the start's transient
         for d, style in (("perp", "-"), ("par", "--")):
-            ratio = [x / reference(s, (L, Ly, L), d) for s, x in zip(g[pick], lm[d][pick])]
-            ax.plot(g[pick], ratio, style, label=f"L {L:g}, {d}")
+            ratio = [lm[d][k] / reference(g[k], (L, Ly, L), d) for k in pick]
+            ax.plot(g[pick], ratio, style, color=colour, label=f"L {L:g}, {d}")
     ax.axhspan(1 - LIMIT / 100, 1 + LIMIT / 100, color="0.93")
+    ax.set_ylim(0.85, 1.1)
     ax.axvline(RC / 2, color="grey", lw=0.8)
     ax.set_xlabel("gap s / a")
     ax.set_ylabel("lambda measured / box reference")
