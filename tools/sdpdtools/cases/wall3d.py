@@ -37,20 +37,27 @@ to a correction that is itself small at the distance d of the upper wall and
 the images.
 
 Checks: lambda_perp within 5 % of the box reference at s = 0.45 (r_c/2), 0.6,
-0.8, 1.0, 1.5 and lambda_par at 0.6, 0.8, 1.0, 1.5, in the 8 x 10 x 8 box;
-and the images themselves: three more widths (6, 7, 12; 8 is the main run),
-and the measured ratio lambda(L 6)/lambda(L 12) at s = 1.0 and 1.5 against the
-reference's, within 3 %.
+0.8, 1.0, 1.5 and lambda_par at 0.6, 0.8, 1.0, 1.5, in the widest box (12 x
+10 x 12, where the corrections are smallest); and the images themselves:
+three more widths (6, 7, 8), and the measured ratio lambda_perp(L 6) /
+lambda_perp(L 12) at s = 1.0 and 1.5 against the reference's, within 3 %.
 
-Setup: box 8 x 10 x 8, dx 0.2 (h 0.3, r_c 0.9), cubic fluid, eta 10, c 60
+Setup: boxes L x 10 x L, dx 0.2 (h 0.3, r_c 0.9), cubic fluid, eta 10, c 60
 (C_SOUND), V 0.5 (Re = V a/nu = 0.05, Ma 0.008), beta_max 10 (squeeze3d's B4 setting),
-pb 0, T = 0; ~96 000 particles, ~7900 steps from s = 2.5 to 0.3 (31 min on
-one core; the 6-, 7- and 12-wide boxes 17, 24 and ~70 min). The flow needs
-~1 time unit (the channel's viscous time H^2/(pi^2 nu)) to settle after the
-start, in which the gap closes by 0.5, so the checks start at s = 1.5.
+pb 0, T = 0; ~7900 steps from s = 2.5 to 0.3; 216 000 particles at L 12 (75
+min on one core; L 6, 7, 8: 17, 24, 31 min). The flow needs ~1 time unit (the
+channel's viscous time H^2/(pi^2 nu)) to settle after the start, in which the
+gap closes by 0.5, so the checks start at s = 1.5.
 
-Measured: see results/summary.txt (session 17 onwards; sessions 16's
-numbers against linear superposition, 6-8 % low, were mostly the reference).
+Measured (session 17, results/): in the 12-wide box lambda_perp is 2.6-2.8 %
+below the reference over 0.6 <= s/a <= 1.5 and 4.3 % at 0.45, lambda_par
+3.7-4.9 % below over 0.6-1.5 (all PASS at 5 %); the drag of the same sphere in
+a periodic array (drag3d) is 1-2 % low. measured/reference rises slowly with
+the width (lambda_perp at s = 1.5: 0.949, 0.964, 0.969, 0.974 for L = 6, 7, 8,
+12), so the point-force images are a little too strong in the narrow boxes;
+the image ratio L 6/L 12 is 2.5-2.9 % below the reference's (PASS at 3 %).
+Session 16 compared the 8-box with linear superposition and found 6-8 % low:
+that was mostly the reference (the upper wall overstated, the images left out).
 """
 import math
 import os
@@ -75,10 +82,12 @@ DX, RC = 0.2, 0.9
 C_SOUND = 60.0
 S0, S1 = 2.5, 0.3
 SETTLED = 2.0          # the flow has settled from the start by this gap
-BOX = (8.0, 10.0, 8.0)
+# the checks are made in the widest box, where the point-force corrections are
+# smallest (normal to the wall +0.3 % at s = a); WIDTHS are the other runs
+BOX = (12.0, 10.0, 12.0)
 CHECK_GAPS = dict(perp=(0.45, 0.6, 0.8, 1.0, 1.5), par=(0.6, 0.8, 1.0, 1.5))
 # the images: more widths, and lambda(narrowest)/lambda(widest) against the reference's
-WIDTHS = (6.0, 7.0, 12.0)
+WIDTHS = (6.0, 7.0, 8.0)
 IMAGE_GAPS, IMAGE_LIMIT = (1.0, 1.5), 3.0
 PRINT_GAPS = (2.0, 1.5, 1.2, 1.0, 0.8, 0.6, 0.5, 0.45, 0.4, 0.35, 0.3)
 LIMIT = 5.0
@@ -189,13 +198,13 @@ def check_images(v, runs):
 
 
 def full(work, v):
-    """The main box (31 min on one core) and the other widths (6, 7, 12: ~2 h
-    more); checks as the module's doc says; results/ gets wall3d.dat and wall3d.png."""
+    """The four widths (6, 7, 8, 12: 17, 24, 31 and 75 min on one core, about
+    half that on two ranks); checks as the module's doc says; results/ gets
+    wall3d.dat and wall3d.png."""
     runs = {}
     for L in sorted((BOX[0],) + WIDTHS):
         box = (L, BOX[1], L)
-        folder = "run" if L == BOX[0] else f"box{L:g}"
-        gaps, par, perp = wall_run(os.path.join(work, folder), box, S0, S1)
+        gaps, par, perp = wall_run(os.path.join(work, f"box{L:g}"), box, S0, S1)
         runs[L] = (gaps, dict(par=par, perp=perp))
     check_main_box(v, *runs[BOX[0]])
     check_images(v, runs)
