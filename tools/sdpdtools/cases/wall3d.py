@@ -56,6 +56,8 @@ a periodic array (drag3d) is 1-2 % low. measured/reference rises slowly with
 the width (lambda_perp at s = 1.5: 0.949, 0.964, 0.969, 0.974 for L = 6, 7, 8,
 12), so the point-force images are a little too strong in the narrow boxes;
 the image ratio L 6/L 12 is 2.5-2.9 % below the reference's (PASS at 3 %).
+Resolution: a/dx = 6 instead of 5 (6-box, from s = 1.7 a) raises lambda_perp by
+~1 % and lambda_par by ~0.7 % at s = 0.7-1.0 a.
 Session 16 compared the 8-box with linear superposition and found 6-8 % low:
 that was mostly the reference (the upper wall overstated, the images left out).
 """
