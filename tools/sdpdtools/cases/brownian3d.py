@@ -17,9 +17,11 @@ the T = 0 drag to it (pb 0: 0.963 at a/dx 6.3, 0.980 at 8) but not the thermal
 one (0.905 at a/dx 6.3). About half the thermal deficit is the fluid's own
 viscosity: 0.94 of the input in Kolmogorov flow at kB T = 1 (in.kolmogorov;
 results/drag_settings.txt), measured by fluid_viscosity as a step of the case.
-Two seeds (results/summary.txt): D is 2 % above the Einstein value with the
-thermal drag, 7 % above Zick & Homsy's with the measured viscosity, 14 % above
-it with the input one (one seed had agreed with the measured-viscosity value).
+Three seeds (results/summary.txt): D is 2.5 % above the Einstein value with
+the thermal drag, 8 % above Zick & Homsy's with the measured viscosity, 15 %
+above it with the input one (one seed had agreed with the measured-viscosity
+value). The seeds scatter about twice as much as their block errors say, so
+D's standard error is taken from that scatter (4.0 %, above the 3 % asked).
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
@@ -83,7 +85,7 @@ SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
 # full runs: independent seeds of TEND time units each, one per core
-SEEDS = (2468, 1357)
+SEEDS = (2468, 1357, 9753)
 TEND = 55.0
 
 
@@ -142,22 +144,30 @@ def block_means(values):
 
 def analyse(runs, diffusion=True):
     """Block values of every run pooled: {name: (mean, standard error)} for
-    <V_x^2>, <omega_x^2> and (diffusion) D, D_r; the velocities, lags."""
+    <V_x^2>, <omega_x^2> and (diffusion) D, D_r; the velocities, lags. With
+    several runs D's standard error is the larger of the blocks' and the one
+    from the scatter of the runs' own D (three seeds scattered about twice as
+    much as their block errors said); both are kept (D_se_blocks, D_se_runs)."""
     lo, hi = FIT[0] * TAU, FIT[1] * TAU
     blocks = {"v2": [], "w2": []}
     if diffusion:
         blocks.update(D=[], Dr=[])
-    lags, msds = None, []
+    lags, msds, per_run = None, [], []
     for tr in runs:
         if diffusion:
             ds, lags, m = block_slopes(tr["t"], tr["x"], 3, lo, hi)
             drs, _, mr = block_slopes(tr["t"], tr["phi"], 3, lo, hi)
             msds.append((m, mr))
+            per_run.append(float(np.mean(ds)))
             blocks["D"] += list(ds)
             blocks["Dr"] += list(drs)
         blocks["v2"] += list(block_means(np.mean(tr["v"] ** 2, axis=1)))
         blocks["w2"] += list(block_means(np.mean(tr["omega"] ** 2, axis=1)))
     res = {k: (np.mean(b), np.std(b, ddof=1) / math.sqrt(len(b))) for k, b in blocks.items()}
+    if diffusion:
+        D, se_blocks = res["D"]
+        se_runs = np.std(per_run, ddof=1) / math.sqrt(len(per_run)) if len(per_run) > 1 else 0.0
+        res.update(D=(D, max(se_blocks, se_runs)), D_runs=per_run, D_se_blocks=se_blocks, D_se_runs=se_runs)
     v = np.concatenate([tr["v"] for tr in runs])
     res.update(kurt=np.mean(v ** 4) / np.mean(v ** 2) ** 2, v=v, lags=lags, msds=msds, total_mass=runs[0]["total_mass"],
                time=sum(tr["t"][-1] - tr["t"][0] for tr in runs))
@@ -293,6 +303,9 @@ def report(work, v, runs, seeds, tend):
             what=f"D vs the Einstein relation with the drag in the thermal fluid, kB T/(eta K_T) (+- "
                  f"{100 * D_T_se / D_T:.2g}%), K_T/K_ZH = {KT / (NU * D_T) / drag3d.reference(C):.4f}, "
                  "limit 3 combined standard errors")
+    print(f"{case}: D per run " + ", ".join(f"{seed}: {d:.5g}" for seed, d in zip(seeds, res["D_runs"])) +
+          f"; standard error of D from the blocks {100 * res['D_se_blocks'] / D:.2g}%, from the runs' scatter "
+          f"{100 * res['D_se_runs'] / D:.2g}% (the checks use the larger) (information)", flush=True)
     Dr, Dr_se = res["Dr"]
     print(f"{case}: kurtosis of V {res['kurt']:.3f} (Gaussian 3); D_r {Dr:.5g} +- {Dr_se:.2g}, unbounded "
           f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information); drag run steady: K_dx {K_dx:.5g}, "
