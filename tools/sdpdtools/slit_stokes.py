@@ -113,7 +113,7 @@ def c_periodic_slit(h, H, L, direction, kmax_h=KMAX_H):
     period L along both lateral axes (the force and all its images move the
     same way). Along the wall the fluid's net flux is zero (the k = 0 mode is
     the force sheet's Couette flow minus a Poiseuille flow of the same flux).
-    The lattice sum stops at k = kmax_h / h."""
+    The lattice sum stops at k = kmax_h / min(h, H - h)."""
     kmax = kmax_h / min(h, H - h)
     n = int(kmax * L / (2.0 * math.pi)) + 1
     i, j = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1))

@@ -126,6 +126,11 @@ def channel(form, s, Ly):
 SINGLE_WALL = dict(perp=brenner_perp, par=faxen_par)
 
 
+def channel_box(L):
+    """the simulated channel of width L: L x Ly x L"""
+    return (L, BOX[1], L)
+
+
 def reference(s, box, direction):
     """lambda at gap s in the periodic channel box (Lx = Lz): the single-wall
     value plus the upper wall, the images and the zero flux (slit_stokes)"""
@@ -146,7 +151,7 @@ def wall_run(work, box, s0, s1, nprocs=2):
 
 
 def quick(work, v):
-    """Box 6 x 6 x 6, from s = 1.2 a to 0.45 a (~2 min on 2 ranks): the mean
+    """Box 6 x 6 x 6, from s = 1.2 a to 0.45 a (~4 min on 2 ranks in CI): the mean
     ratio of lambda_perp to the box's reference over 0.5 <= s <= 0.8, within
     10 % (the shorter settling, and the point-force corrections are rougher
     in this box: upper wall and images 3-4 a away; measured 0.924 with
@@ -184,16 +189,15 @@ def check_images(v, runs):
     size: lambda_perp in the narrowest box over the widest, measured vs reference."""
     for L in sorted(runs):
         gaps, lam = runs[L]
-        box = (L, BOX[1], L)
-        parts = [f"{d} {at_gap(gaps, lam[d], s) / reference(s, box, d):.3f}"
+        parts = [f"{d} {at_gap(gaps, lam[d], s) / reference(s, channel_box(L), d):.3f}"
                  for s in (1.5, 1.0, 0.8, 0.6) for d in ("perp", "par")]
         print(f"{NAME} box {L:g}: measured / reference at s = 1.5, 1.0, 0.8, 0.6: " + ", ".join(parts) +
               " (information)", flush=True)
     narrow, wide = min(runs), max(runs)
+    (g_n, lam_n), (g_w, lam_w) = runs[narrow], runs[wide]
     for s in IMAGE_GAPS:
-        (g_n, lam_n), (g_w, lam_w) = runs[narrow], runs[wide]
         measured = at_gap(g_n, lam_n["perp"], s) / at_gap(g_w, lam_w["perp"], s)
-        ref = reference(s, (narrow, BOX[1], narrow), "perp") / reference(s, (wide, BOX[1], wide), "perp")
+        ref = reference(s, channel_box(narrow), "perp") / reference(s, channel_box(wide), "perp")
         v.check(NAME, measured, ref, IMAGE_LIMIT, fmt=".4f",
                 what=f"images: lambda_perp(L {narrow:g}) / lambda_perp(L {wide:g}) at s = {s} a vs the point-force "
                      "reference's")
@@ -205,8 +209,7 @@ def full(work, v):
     wall3d.dat and wall3d.png."""
     runs = {}
     for L in sorted((BOX[0],) + WIDTHS):
-        box = (L, BOX[1], L)
-        gaps, par, perp = wall_run(os.path.join(work, f"box{L:g}"), box, S0, S1)
+        gaps, par, perp = wall_run(os.path.join(work, f"box{L:g}"), channel_box(L), S0, S1)
         runs[L] = (gaps, dict(par=par, perp=perp))
     check_main_box(v, *runs[BOX[0]])
     check_images(v, runs)
@@ -249,7 +252,7 @@ def write_results(runs):
         g, lm = runs[L]
         pick = np.flatnonzero(g <= SETTLED)[::10]      # after the start's transient
         for d, style in (("perp", "-"), ("par", "--")):
-            ratio = [lm[d][k] / reference(g[k], (L, Ly, L), d) for k in pick]
+            ratio = [lm[d][k] / reference(g[k], channel_box(L), d) for k in pick]
             ax.plot(g[pick], ratio, style, color=colour, label=f"L {L:g}, {d}")
     ax.axhspan(1 - LIMIT / 100, 1 + LIMIT / 100, color="0.93")
     ax.set_ylim(0.85, 1.1)
