@@ -231,6 +231,11 @@ add_test(NAME tools:slit_stokes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_slit_stokes.py ${SDPD_DIR}/tools)
 set_tests_properties(tools:slit_stokes PROPERTIES PASS_REGULAR_EXPRESSION "slit_stokes: OK")
 
+# ---- the triply periodic Stokeslet: the point-force estimate of squeeze3d's images (B4)
+add_test(NAME tools:periodic_stokes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_periodic_stokes.py ${SDPD_DIR}/tools)
+set_tests_properties(tools:periodic_stokes PROPERTIES PASS_REGULAR_EXPRESSION "periodic_stokes: OK")
+
 # ---- form B's viscosity on a sheared lattice (the reference of channel's wall-stress check)
 add_test(NAME tools:lattice_viscosity
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lattice_viscosity.py ${SDPD_DIR}/tools)
