@@ -1,27 +1,42 @@
 """B4: two spheres squeezed along their line of centres at constant speed.
 
 Radius a = 1, each sphere moves at V towards the other (relative speed 2V),
-Re = rho 2V a/eta = 0.1, Ma = V/c = 0.025, in a periodic box 10 x 7 x 7
-(dx = 0.2, h = 0.3, r_c = 0.9, beta_max 10). The force on each sphere, in units
-of 6 pi eta a V, is compared with Brenner's (1961) exact solution for two equal
-spheres approaching each other, whose near field is Jeffrey and Onishi's
+Re = rho 2V a/eta = 0.1, Ma = V/c = 0.025, dx = 0.2, h = 0.3, r_c = 0.9,
+beta_max 10, in a periodic box 10 x 7 x 7 from s = 2.3 a to 0.01 a, and in the
+box doubled in every direction, 20 x 14 x 14, from 2.3 a to 0.2 a (SPH alone,
+~80 min on one core). The force on each sphere, in units of 6 pi eta a V, is
+compared with Brenner's (1961) exact solution for two equal spheres approaching
+each other in unbounded fluid, whose near field is Jeffrey and Onishi's
 a/(2s) + (9/20) ln(a/s) + 1.346.
 
 The motion is prescribed, so the fluid never feels the correction: one run gives
 the force of SPH alone (the total minus the known correction) and the corrected
-force for any s_c. Measured here: SPH alone follows theory within 3 % down to
-s = 0.25 (about r_c/4, better than the r_c/2 of the 2012 paper) and falls below
-it further in. The default s_c = r_c/2 therefore counts the range 0.15 < s < 0.45
-twice (up to +37 %); with s_c = h/2 = 0.15, where SPH alone has dropped to
-0.87 of theory, the corrected force follows theory within about 11 % down to
-s = 0.01 a. Checks: SPH alone within 5 % for 0.25 <= s <= 0.45; corrected with
-s_c = h/2 within 15 % for 0.012 <= s <= 0.25. With the pair's default cap
-beta_max 1.5 (run too, printed and plotted) SPH alone falls below theory from
-s ~ r_c/2 on, as in the 2012 paper, and the default s_c = r_c/2 is the right
-one (within ~11 %). Not checked, visible in the plot: when the last fluid particles are squeezed out
-of the gap (s = 0.035-0.045 a, about dx/5) SPH alone shows a transient spike of
-up to +60 %; a smaller one at s = 0.33 a. At s >= 0.5 the periodic images
-(box 10 radii long, 7 wide) add 5-18 %; those points are printed, not checked.
+force for any s_c.
+
+Periodic images (session 18). The small box raises the force by 18 % at
+s = 2 a, 13 % at 1 a and 8-11 % at 0.25-0.45 a; the wide box by 1/6.6-1/7.4 of
+that (periodic_stokes: the pair's force dipole, images falling with the box
+volume). The two boxes are extrapolated to an unbounded fluid in 1/lambda with
+that ratio (unbounded()). Measured: SPH alone (beta_max 10) is within 4 % of
+Brenner for 0.6 <= s <= 2 a and falls below it from s ~ r_c/2 inward (0.95 at
+0.45 a, 0.91 at 0.3 a, 0.87 at 0.25 a). Sessions 5-17 compared the small box
+with Brenner alone and read "within 3 % down to s = r_c/4"; that was the images.
+The point-force estimate of the images (periodic_stokes.pair_images, with
+Batchelor & Green's far-field A) is 20-50 % above the measured ones, so it only
+fixes their scaling between the boxes, not the reference.
+
+Checks: SPH alone, unbounded, within 5 % of Brenner at s = 2, 1, 0.6 a and for
+0.25 <= s <= 0.45 a (the window of the earlier small-box check, with its
+limit); the corrected force with s_c = h/2 in the small box within 15 % for
+0.012 <= s <= 0.25 a (images there 10-12 % at 0.25 a, less further in as the
+lubrication dominates; not removed, as the wide run stops at 0.2 a). Printed:
+both boxes, the images, the corrected forces with s_c = r_c/2, and the pair's
+default cap beta_max 1.5 (small box only; unbounded with beta_max 10's images),
+which is 6-13 % below Brenner already at s = 1-2 a (drag3d: the cap leaves an
+isolated sphere's drag 15 % low at this a/dx) and 18 % at 0.45 a.
+Not checked, visible in the plot: when the last fluid particles are squeezed
+out of the gap (s = 0.035-0.045 a, about dx/5) SPH alone shows a transient
+spike of up to +60 %; a smaller one at s = 0.33 a.
 """
 import math
 import os
@@ -31,6 +46,7 @@ import numpy as np
 
 from ..lammps import TOP, run, read_fix_ave_time
 from ..report import results_dir, save_png
+from .. import periodic_stokes
 
 NAME = "squeeze3d"
 SUMMARY = "two spheres squeezed together vs Brenner / Jeffrey-Onishi down to s = 0.01 a"
@@ -65,7 +81,15 @@ def correction(s, sc):
     return max(0.0, c(s) - c(sc)) if s < sc else 0.0
 
 
+def pair_centres(box, s0):
+    """Centres of two unit spheres at gap s0, on the x axis, centred in box"""
+    x0 = 0.5 * (box[0] - 2.0 - s0)
+    return [(x0, 0.5 * box[1], 0.5 * box[2]), (box[0] - x0, 0.5 * box[1], 0.5 * box[2])]
+
+
 def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10):
+    """One squeeze from s0 to s1 (a finished run of the same input in work is
+    reused): the gaps and the force of SPH alone, lambda = F/(6 pi eta a V)."""
     wd = os.path.join(work, f"lub_b{beta_max:g}" if lub else "sph")
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.squeeze")
@@ -75,7 +99,7 @@ def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10):
         cmd += ["--at", *map(str, c)]
     subprocess.run(cmd, check=True, capture_output=True)
     run(SCRIPT, wd, dict(data=data, lub="yes" if lub else "no", s0=s0, s1=s1, beta_max=beta_max,
-                         sc=SC_RUN), nprocs=nprocs)
+                         sc=SC_RUN), nprocs=nprocs, reuse=True)
     rows = read_fix_ave_time(os.path.join(wd, "squeeze.dat"))
     gaps = np.array([r[1] for r in rows])
     total = np.array([r[3] for r in rows])
@@ -108,16 +132,35 @@ def quick(work, v):
                 what=f"force / Brenner's, mean over {lo} <= s/a <= {hi}, {what} (small box)")
 
 
+BOX, WIDE_BOX = (10, 7, 7), (20, 14, 14)
+S0, S1, WIDE_S1 = 2.3, 0.01, 0.2
+# The pair exerts no net force, so its periodic images act through its force
+# dipole, whose field at the pair falls with the box volume: the box doubled in
+# every direction has 1/6.6 (s = 2 a) to 1/7.4 (0.2 a) of the images of the
+# small one (1/8 in boxes large against the pair; periodic_stokes's point-force
+# estimate), and the two boxes extrapolate to an unbounded fluid.
+
+
+def image_ratio(s):
+    """the images of BOX over those of WIDE_BOX at gap s (periodic_stokes)"""
+    return periodic_stokes.image_ratio(s, BOX, WIDE_BOX)
+
+
+def unbounded(small, wide, ratio):
+    """lambda in an unbounded fluid from lambda in BOX and WIDE_BOX, whose images
+    (additive in 1/lambda at first reflection) are in the given ratio"""
+    return (ratio - 1.0) / (ratio / wide - 1.0 / small)
+
+
 def full(work, v):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    box = (10, 7, 7)
-    s0, s1 = 2.3, 0.01
-    x0 = 0.5 * (box[0] - 2.0 - s0)
-    centres = [(x0, 3.5, 3.5), (box[0] - x0, 3.5, 3.5)]
-    gaps, sph = squeeze_run(work, box, centres, True, s0, s1)
-    g15, sph15 = squeeze_run(work, box, centres, True, s0, s1, beta_max=1.5)
+    centres = pair_centres(BOX, S0)
+    gaps, sph = squeeze_run(work, BOX, centres, True, S0, S1)
+    g15, sph15 = squeeze_run(work, BOX, centres, True, S0, S1, beta_max=1.5)
+    g_wide, sph_wide = squeeze_run(os.path.join(work, "wide"), WIDE_BOX, pair_centres(WIDE_BOX, S0), False,
+                                   S0, WIDE_S1)
     default = corrected(gaps, sph, SC_RUN)
     tuned = corrected(gaps, sph, SC_CHECK)
     corrected15 = corrected(g15, sph15, SC_RUN)
@@ -125,8 +168,21 @@ def full(work, v):
               0.015, 0.012):
         ref = brenner_two_spheres(s)
         plain = at_gap(gaps, sph, s)
-        if 0.25 <= s <= 0.45:
-            v.check(NAME, plain, ref, 5.0, what=f"force/(6 pi eta a V) at s = {s} a, SPH alone")
+        if s >= g_wide[-1]:
+            wide = at_gap(g_wide, sph_wide, s)
+            free = unbounded(plain, wide, image_ratio(s))
+            if s >= 0.6 or 0.25 <= s <= 0.45:
+                v.check(NAME, free, ref, 5.0, what=f"force/(6 pi eta a V) at s = {s} a, SPH alone, unbounded "
+                        f"(from the {'x'.join(map(str, BOX))} and {'x'.join(map(str, WIDE_BOX))} boxes)")
+            # beta_max 1.5 has no wide run: its images taken as beta_max 10's, additive in 1/lambda
+            free15 = 1.0 / (1.0 / at_gap(g15, sph15, s) - (1.0 / plain - 1.0 / free))
+            print(f"{NAME} s = {s} a: SPH alone / theory: box {'x'.join(map(str, BOX))} {plain / ref:.3f}, "
+                  f"box {'x'.join(map(str, WIDE_BOX))} {wide / ref:.3f}, unbounded {free / ref:.3f}, with "
+                  f"s_c = r_c/2 {(free + correction(s, SC_RUN)) / ref:.3f}; images of the small box "
+                  f"{100 * (plain / free - 1):+.1f} %, point-force estimate "
+                  f"{100 * (periodic_stokes.pair_images(s, BOX, ref) / ref - 1):+.1f} %; beta_max 1.5 unbounded "
+                  f"(beta_max 10's images) {free15 / ref:.3f}, with s_c = r_c/2 "
+                  f"{(free15 + correction(s, SC_RUN)) / ref:.3f} (information)", flush=True)
         if s <= 0.25:
             v.check(NAME, at_gap(gaps, tuned, s), ref, 15.0,
                     what=f"force/(6 pi eta a V) at s = {s} a, SPH + correction with s_c = h/2")
@@ -136,21 +192,30 @@ def full(work, v):
               f"beta_max 1.5: SPH alone {at_gap(g15, sph15, s) / ref:.3f}, corrected with s_c = r_c/2 "
               f"{at_gap(g15, corrected15, s) / ref:.3f} of theory (information)",
               flush=True)
+    ratio_gaps = np.linspace(g_wide[-1], S0, 12)
+    ratios = [image_ratio(s) for s in ratio_gaps]
+    free = unbounded(np.interp(g_wide, gaps[::-1], sph[::-1]), sph_wide, np.interp(g_wide, ratio_gaps, ratios))
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "squeeze3d.dat"), "w") as f:
         f.write("# gap/a  lambda = F/(6 pi eta a V): brenner  sph_alone  corrected_sc_rc/2  "
-                "corrected_sc_h/2  sph_alone_beta_max_1.5\n")
+                "corrected_sc_h/2  sph_alone_beta_max_1.5  sph_alone_wide_box  sph_alone_unbounded "
+                "(the last two nan below the wide run's end)\n")
         for k in range(0, len(gaps), 4):
             s = gaps[k]
             if s > 0:
+                inside = s >= g_wide[-1]
+                wide = at_gap(g_wide, sph_wide, s) if inside else math.nan
+                free_s = at_gap(g_wide, free, s) if inside else math.nan
                 f.write(f"{s:.5g} {brenner_two_spheres(s):.5g} {sph[k]:.5g} {default[k]:.5g} "
-                        f"{tuned[k]:.5g} {at_gap(g15, sph15, s):.5g}\n")
-    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+                        f"{tuned[k]:.5g} {at_gap(g15, sph15, s):.5g} {wide:.5g} {free_s:.5g}\n")
+    fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
     s_th = np.logspace(-2, math.log10(2.0), 100)
     ax.loglog(s_th, [brenner_two_spheres(s) for s in s_th], "k-", lw=2, label="Brenner (exact)")
     ax.loglog(s_th, 0.5 / s_th + 0.45 * np.log(1 / s_th) + 1.346, "k:", label="Jeffrey-Onishi near field")
     keep = gaps <= 2.05
-    ax.loglog(gaps[keep], sph[keep], "b--", label="SPH alone")
+    ax.loglog(gaps[keep], sph[keep], "b--", label=f"SPH alone, box {'x'.join(map(str, BOX))}")
+    keep_wide = g_wide <= 2.05
+    ax.loglog(g_wide[keep_wide], free[keep_wide], "b-", lw=0.8, label="SPH alone, unbounded (from both boxes)")
     ax.loglog(gaps[keep], default[keep], "m-", label="SPH + lubricate/split, s_c = r_c/2")
     ax.loglog(gaps[keep], tuned[keep], "r-", label="SPH + lubricate/split, s_c = h/2")
     keep15 = g15 <= 2.05
@@ -162,4 +227,24 @@ def full(work, v):
     ax.set_xlabel("gap s / a")
     ax.set_ylabel("F / (6 pi eta a V)")
     ax.legend(fontsize=8)
+    # the far field on a linear scale: the images and what is left without them
+    brenner = lambda g: np.array([brenner_two_spheres(s) for s in g])
+    ratio_ax.semilogx(gaps[keep], sph[keep] / brenner(gaps[keep]), "b--",
+                      label=f"SPH alone, box {'x'.join(map(str, BOX))}")
+    ratio_ax.semilogx(g_wide[keep_wide], sph_wide[keep_wide] / brenner(g_wide[keep_wide]), "b:",
+                      label=f"SPH alone, box {'x'.join(map(str, WIDE_BOX))}")
+    ratio_ax.semilogx(g_wide[keep_wide], free[keep_wide] / brenner(g_wide[keep_wide]), "b-",
+                      label="SPH alone, unbounded (from both boxes)")
+    ratio_ax.semilogx(g15[keep15], sph15[keep15] / brenner(g15[keep15]), "c-.",
+                      label=f"SPH alone, beta_max 1.5, box {'x'.join(map(str, BOX))}")
+    ratio_ax.semilogx(ratio_gaps, [periodic_stokes.pair_images(s, BOX, brenner_two_spheres(s)) /
+                                   brenner_two_spheres(s) for s in ratio_gaps], "k--",
+                      label=f"Brenner + point-force images, box {'x'.join(map(str, BOX))}")
+    ratio_ax.axhspan(0.95, 1.05, color="0.9")
+    ratio_ax.axhline(1.0, color="k", lw=0.8)
+    ratio_ax.set_xlim(WIDE_S1, 2.05)
+    ratio_ax.set_ylim(0.6, 1.3)
+    ratio_ax.set_xlabel("gap s / a")
+    ratio_ax.set_ylabel("F / Brenner's")
+    ratio_ax.legend(fontsize=8)
     save_png(fig, os.path.join(out_dir, "squeeze3d.png"))
