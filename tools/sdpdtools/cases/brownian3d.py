@@ -17,11 +17,12 @@ the T = 0 drag to it (pb 0: 0.963 at a/dx 6.3, 0.980 at 8) but not the thermal
 one (0.905 at a/dx 6.3). About half the thermal deficit is the fluid's own
 viscosity: 0.94 of the input in Kolmogorov flow at kB T = 1 (in.kolmogorov;
 results/drag_settings.txt), measured by fluid_viscosity as a step of the case.
-Three seeds (results/summary.txt): D is 2.5 % above the Einstein value with
-the thermal drag, 8 % above Zick & Homsy's with the measured viscosity, 15 %
-above it with the input one (one seed had agreed with the measured-viscosity
-value). The seeds scatter about twice as much as their block errors say, so
-D's standard error is taken from that scatter (4.0 %, above the 3 % asked).
+Four seeds (results/summary.txt): D is 3.1 % above the Einstein value with
+the thermal drag, 8.6 % above Zick & Homsy's with the measured viscosity, 15.6 %
+above it with the input one. The seeds scatter more than their block errors
+say (three gave chi^2 ~ 9 on 2 degrees of freedom), so D's standard error is
+the larger of the blocks' and the scatter's: 2.9 % with four seeds (4.0 % with
+three).
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
@@ -85,7 +86,7 @@ SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
 # full runs: independent seeds of TEND time units each, one per core
-SEEDS = (2468, 1357, 9753)
+SEEDS = (2468, 1357, 9753, 8642)
 TEND = 55.0
 
 
