@@ -14,7 +14,7 @@ the force of SPH alone (the total minus the known correction) and the corrected
 force for any s_c.
 
 Periodic images (session 18). The small box raises the force by 18 % at
-s = 2 a, 13 % at 1 a and 8-11 % at 0.25-0.45 a; the wide box by 1/6.6-1/7.4 of
+s = 2 a, 13 % at 1 a and 7-12 % at 0.25-0.45 a; the wide box by 1/6.6-1/7.4 of
 that (periodic_stokes: the pair's force dipole, images falling with the box
 volume). The two boxes are extrapolated to an unbounded fluid in 1/lambda with
 that ratio (unbounded()). Measured: SPH alone (beta_max 10) is within 4 % of
@@ -22,17 +22,19 @@ Brenner for 0.6 <= s <= 2 a and falls below it from s ~ r_c/2 inward (0.95 at
 0.45 a, 0.91 at 0.3 a, 0.87 at 0.25 a). Sessions 5-17 compared the small box
 with Brenner alone and read "within 3 % down to s = r_c/4"; that was the images.
 The point-force estimate of the images (periodic_stokes.pair_images, with
-Batchelor & Green's far-field A) is 20-50 % above the measured ones, so it only
-fixes their scaling between the boxes, not the reference.
+Batchelor & Green's far-field A) is up to 1.5 times the measured ones (at
+0.45 a; equal at 0.25 a), so it only fixes their scaling between the boxes,
+not the reference. With s_c = r_c/2 the corrected force is then up to 16 %
+high between r_c/4 and r_c/2 (unbounded), with s_c = h/2 up to 13 % low.
 
 Checks: SPH alone, unbounded, within 5 % of Brenner at s = 2, 1, 0.6 a and for
 0.25 <= s <= 0.45 a (the window of the earlier small-box check, with its
 limit); the corrected force with s_c = h/2 in the small box within 15 % for
-0.012 <= s <= 0.25 a (images there 10-12 % at 0.25 a, less further in as the
+0.012 <= s <= 0.25 a (images 12 % at 0.25 a, less further in as the
 lubrication dominates; not removed, as the wide run stops at 0.2 a). Printed:
 both boxes, the images, the corrected forces with s_c = r_c/2, and the pair's
 default cap beta_max 1.5 (small box only; unbounded with beta_max 10's images),
-which is 6-13 % below Brenner already at s = 1-2 a (drag3d: the cap leaves an
+which is 6-12 % below Brenner already at s = 1-2 a (drag3d: the cap leaves an
 isolated sphere's drag 15 % low at this a/dx) and 18 % at 0.45 a.
 Not checked, visible in the plot: when the last fluid particles are squeezed
 out of the gap (s = 0.035-0.045 a, about dx/5) SPH alone shows a transient
@@ -103,8 +105,9 @@ def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10):
     rows = read_fix_ave_time(os.path.join(wd, "squeeze.dat"))
     gaps = np.array([r[1] for r in rows])
     total = np.array([r[3] for r in rows])
-    sph = np.array([t - correction(g, SC_RUN) for g, t in zip(gaps, total)])
-    return gaps, sph
+    if not lub:
+        return gaps, total
+    return gaps, np.array([t - correction(g, SC_RUN) for g, t in zip(gaps, total)])
 
 
 def corrected(gaps, sph, sc):
