@@ -125,7 +125,7 @@ def quick(work, v):
     unreliable, so windows are compared: SPH alone over 0.3-0.4 a within 10 %, the
     corrected force with s_c = h/2 over 0.08-0.12 a within 20 %)."""
     box = (8, 5, 5)
-    gaps, sph = squeeze_run(work, box, [(2.7, 2.5, 2.5), (5.3, 2.5, 2.5)], True, 0.6, 0.05)
+    gaps, sph = squeeze_run(work, box, pair_centres(box, 0.6), True, 0.6, 0.05)
     lam = corrected(gaps, sph, SC_CHECK)
     for lo, hi, values, limit, what in ((0.3, 0.4, sph, 10.0, "SPH alone"),
                                         (0.08, 0.12, lam, 20.0, "SPH + correction with s_c = h/2")):
@@ -136,6 +136,7 @@ def quick(work, v):
 
 
 BOX, WIDE_BOX = (10, 7, 7), (20, 14, 14)
+SMALL_NAME, WIDE_NAME = "x".join(map(str, BOX)), "x".join(map(str, WIDE_BOX))
 S0, S1, WIDE_S1 = 2.3, 0.01, 0.2
 # The pair exerts no net force, so its periodic images act through its force
 # dipole, whose field at the pair falls with the box volume: the box doubled in
@@ -176,11 +177,11 @@ def full(work, v):
             free = unbounded(plain, wide, image_ratio(s))
             if s >= 0.6 or 0.25 <= s <= 0.45:
                 v.check(NAME, free, ref, 5.0, what=f"force/(6 pi eta a V) at s = {s} a, SPH alone, unbounded "
-                        f"(from the {'x'.join(map(str, BOX))} and {'x'.join(map(str, WIDE_BOX))} boxes)")
+                        f"(from the {SMALL_NAME} and {WIDE_NAME} boxes)")
             # beta_max 1.5 has no wide run: its images taken as beta_max 10's, additive in 1/lambda
             free15 = 1.0 / (1.0 / at_gap(g15, sph15, s) - (1.0 / plain - 1.0 / free))
-            print(f"{NAME} s = {s} a: SPH alone / theory: box {'x'.join(map(str, BOX))} {plain / ref:.3f}, "
-                  f"box {'x'.join(map(str, WIDE_BOX))} {wide / ref:.3f}, unbounded {free / ref:.3f}, with "
+            print(f"{NAME} s = {s} a: SPH alone / theory: box {SMALL_NAME} {plain / ref:.3f}, "
+                  f"box {WIDE_NAME} {wide / ref:.3f}, unbounded {free / ref:.3f}, with "
                   f"s_c = r_c/2 {(free + correction(s, SC_RUN)) / ref:.3f}; images of the small box "
                   f"{100 * (plain / free - 1):+.1f} %, point-force estimate "
                   f"{100 * (periodic_stokes.pair_images(s, BOX, ref) / ref - 1):+.1f} %; beta_max 1.5 unbounded "
@@ -216,7 +217,7 @@ def full(work, v):
     ax.loglog(s_th, [brenner_two_spheres(s) for s in s_th], "k-", lw=2, label="Brenner (exact)")
     ax.loglog(s_th, 0.5 / s_th + 0.45 * np.log(1 / s_th) + 1.346, "k:", label="Jeffrey-Onishi near field")
     keep = gaps <= 2.05
-    ax.loglog(gaps[keep], sph[keep], "b--", label=f"SPH alone, box {'x'.join(map(str, BOX))}")
+    ax.loglog(gaps[keep], sph[keep], "b--", label=f"SPH alone, box {SMALL_NAME}")
     keep_wide = g_wide <= 2.05
     ax.loglog(g_wide[keep_wide], free[keep_wide], "b-", lw=0.8, label="SPH alone, unbounded (from both boxes)")
     ax.loglog(gaps[keep], default[keep], "m-", label="SPH + lubricate/split, s_c = r_c/2")
@@ -233,16 +234,16 @@ def full(work, v):
     # the far field on a linear scale: the images and what is left without them
     brenner = lambda g: np.array([brenner_two_spheres(s) for s in g])
     ratio_ax.semilogx(gaps[keep], sph[keep] / brenner(gaps[keep]), "b--",
-                      label=f"SPH alone, box {'x'.join(map(str, BOX))}")
+                      label=f"SPH alone, box {SMALL_NAME}")
     ratio_ax.semilogx(g_wide[keep_wide], sph_wide[keep_wide] / brenner(g_wide[keep_wide]), "b:",
-                      label=f"SPH alone, box {'x'.join(map(str, WIDE_BOX))}")
+                      label=f"SPH alone, box {WIDE_NAME}")
     ratio_ax.semilogx(g_wide[keep_wide], free[keep_wide] / brenner(g_wide[keep_wide]), "b-",
                       label="SPH alone, unbounded (from both boxes)")
     ratio_ax.semilogx(g15[keep15], sph15[keep15] / brenner(g15[keep15]), "c-.",
-                      label=f"SPH alone, beta_max 1.5, box {'x'.join(map(str, BOX))}")
+                      label=f"SPH alone, beta_max 1.5, box {SMALL_NAME}")
     ratio_ax.semilogx(ratio_gaps, [periodic_stokes.pair_images(s, BOX, brenner_two_spheres(s)) /
                                    brenner_two_spheres(s) for s in ratio_gaps], "k--",
-                      label=f"Brenner + point-force images, box {'x'.join(map(str, BOX))}")
+                      label=f"Brenner + point-force images, box {SMALL_NAME}")
     ratio_ax.axhspan(0.95, 1.05, color="0.9")
     ratio_ax.axhline(1.0, color="k", lw=0.8)
     ratio_ax.set_xlim(WIDE_S1, 2.05)
