@@ -198,7 +198,10 @@ def full(work, v):
               flush=True)
     ratio_gaps = np.linspace(g_wide[-1], S0, 12)
     ratios = [image_ratio(s) for s in ratio_gaps]
-    free = unbounded(np.interp(g_wide, gaps[::-1], sph[::-1]), sph_wide, np.interp(g_wide, ratio_gaps, ratios))
+    # the unbounded curve along the wide run, the ratio interpolated from a coarse grid
+    # (the checks above take it at each gap)
+    free_curve = unbounded(np.interp(g_wide, gaps[::-1], sph[::-1]), sph_wide,
+                           np.interp(g_wide, ratio_gaps, ratios))
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "squeeze3d.dat"), "w") as f:
         f.write("# gap/a  lambda = F/(6 pi eta a V): brenner  sph_alone  corrected_sc_rc/2  "
@@ -209,7 +212,7 @@ def full(work, v):
             if s > 0:
                 inside = s >= g_wide[-1]
                 wide = at_gap(g_wide, sph_wide, s) if inside else math.nan
-                free_s = at_gap(g_wide, free, s) if inside else math.nan
+                free_s = at_gap(g_wide, free_curve, s) if inside else math.nan
                 f.write(f"{s:.5g} {brenner_two_spheres(s):.5g} {sph[k]:.5g} {default[k]:.5g} "
                         f"{tuned[k]:.5g} {at_gap(g15, sph15, s):.5g} {wide:.5g} {free_s:.5g}\n")
     fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
@@ -219,7 +222,7 @@ def full(work, v):
     keep = gaps <= 2.05
     ax.loglog(gaps[keep], sph[keep], "b--", label=f"SPH alone, box {SMALL_NAME}")
     keep_wide = g_wide <= 2.05
-    ax.loglog(g_wide[keep_wide], free[keep_wide], "b-", lw=0.8, label="SPH alone, unbounded (from both boxes)")
+    ax.loglog(g_wide[keep_wide], free_curve[keep_wide], "b-", lw=0.8, label="SPH alone, unbounded (from both boxes)")
     ax.loglog(gaps[keep], default[keep], "m-", label="SPH + lubricate/split, s_c = r_c/2")
     ax.loglog(gaps[keep], tuned[keep], "r-", label="SPH + lubricate/split, s_c = h/2")
     keep15 = g15 <= 2.05
@@ -237,7 +240,7 @@ def full(work, v):
                       label=f"SPH alone, box {SMALL_NAME}")
     ratio_ax.semilogx(g_wide[keep_wide], sph_wide[keep_wide] / brenner(g_wide[keep_wide]), "b:",
                       label=f"SPH alone, box {WIDE_NAME}")
-    ratio_ax.semilogx(g_wide[keep_wide], free[keep_wide] / brenner(g_wide[keep_wide]), "b-",
+    ratio_ax.semilogx(g_wide[keep_wide], free_curve[keep_wide] / brenner(g_wide[keep_wide]), "b-",
                       label="SPH alone, unbounded (from both boxes)")
     ratio_ax.semilogx(g15[keep15], sph15[keep15] / brenner(g15[keep15]), "c-.",
                       label=f"SPH alone, beta_max 1.5, box {SMALL_NAME}")
