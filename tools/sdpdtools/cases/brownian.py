@@ -5,8 +5,9 @@ thermal speed of a fluid particle, sqrt(kB T / (rho0 dx^2))), dx = 0.2, 0.125, 0
 The body's centre, velocity and (through one of its boundary particles) rotation
 angle and angular velocity are written every 10 steps.
 
-Checks, each with a standard error from block averages (the run cut into
-BLOCKS contiguous pieces, each many times longer than the fit window):
+Checks, each with a standard error from block averages (every run cut into
+BLOCKS contiguous pieces, each many times longer than the fit window; at
+dx = 0.1 the blocks of three seeds pooled):
 - the velocity PDF is Maxwell-Boltzmann with the disk's own full mass M = pi:
   <V_x^2> = kB T (1/M - 1/M_total) (the total momentum of the box is zero, which
   takes 1/M_total = C/M off the free value), 3 % at every dx; the kurtosis
@@ -34,7 +35,6 @@ import numpy as np
 
 from ..lammps import TOP, cell_mass, data_atoms, finished, run, read_rows
 from ..report import results_dir, save_png
-from ..shear import block_mean
 
 NAME = "brownian"
 SUMMARY = "T1: Brownian disk: Maxwell-Boltzmann with the full mass, D vs the Einstein relation, dx convergence"
@@ -43,8 +43,10 @@ BUILDER = os.path.join(TOP, "tools", "build_suspension")
 L, NU, KT = 5.0, 15.0, 1.0
 BLOCKS = 10
 FIT = (4.0, 12.0)       # MSD fit window in units of tau = L^2/(4 pi^2 nu)
-# full runs: (dx, physical time); the cost per time unit grows as dx^-4
-RUNS = ((0.2, 1200.0), (0.125, 120.0), (0.1, 60.0))
+# full runs: (dx, physical time, seeds); the cost per time unit grows as dx^-4.
+# At dx 0.1 one run (35 min on one core) left <V_x^2> a 1.2 % block error
+# against its 3 % check, so there are three, pooled.
+RUNS = ((0.2, 1200.0, (2468,)), (0.125, 120.0, (2468,)), (0.1, 60.0, (2468, 1357, 9753)))
 BETA_MAX = 1.5          # the pair style's default
 
 
@@ -147,13 +149,6 @@ def msd(x, maxlag):
     return out
 
 
-def block_diffusion(t, x, dim, lo, hi):
-    """D = slope of the MSD over lags lo..hi / (2 dim): mean and standard error
-    over BLOCKS contiguous blocks, and the MSD of the whole run."""
-    ds, lags, m = block_slopes(t, x, dim, lo, hi)
-    return ds.mean(), ds.std(ddof=1) / math.sqrt(BLOCKS), lags, m
-
-
 def block_slopes(t, x, dim, lo, hi):
     """D of each of BLOCKS contiguous blocks (the MSD slope over lags lo..hi
     / (2 dim)), the lags and the MSD of the whole run."""
@@ -171,17 +166,40 @@ def block_slopes(t, x, dim, lo, hi):
     return np.array(ds), lags, msd(x, maxlag)
 
 
-def analyse(tr):
+def block_means(values):
+    """the means of BLOCKS contiguous blocks of values"""
+    return np.array([b.mean() for b in np.array_split(values, BLOCKS)])
+
+
+def analyse(trs):
+    """The block values of the runs trs (trajectories of the same dx) pooled:
+    D, D_r, <V_x^2>, <omega^2> and their standard errors, the kurtosis of V,
+    the runs' mean MSDs and all velocities. With several runs D's standard error
+    is the larger of the blocks' and the one from the scatter of the runs' own
+    D, as in brownian3d."""
     tau = L * L / (4 * math.pi ** 2 * NU)
     lo, hi = FIT[0] * tau, FIT[1] * tau
-    D, D_se, lags, m = block_diffusion(tr["t"], tr["x"], 2, lo, hi)
-    Dr, Dr_se, _, mr = block_diffusion(tr["t"], tr["theta"], 1, lo, hi)
-    v = tr["v"]
-    v2, v2_se = block_mean(0.5 * np.sum(v * v, axis=1), BLOCKS)
-    w2, w2_se = block_mean(tr["omega"] ** 2, BLOCKS)
-    kurt = np.mean(v ** 4) / np.mean(v ** 2) ** 2
-    return dict(D=D, D_se=D_se, Dr=Dr, Dr_se=Dr_se, v2=v2, v2_se=v2_se, w2=w2, w2_se=w2_se, kurt=kurt,
-                lags=lags, msd=m, msd_r=mr, v=v, omega=tr["omega"], total_mass=tr["total_mass"])
+    blocks = dict(D=[], Dr=[], v2=[], w2=[])
+    per_run, msds, msds_r = [], [], []
+    for tr in trs:
+        ds, lags, m = block_slopes(tr["t"], tr["x"], 2, lo, hi)
+        drs, _, mr = block_slopes(tr["t"], tr["theta"], 1, lo, hi)
+        per_run.append(float(ds.mean()))
+        msds.append(m)
+        msds_r.append(mr)
+        blocks["D"] += list(ds)
+        blocks["Dr"] += list(drs)
+        blocks["v2"] += list(block_means(0.5 * np.sum(tr["v"] ** 2, axis=1)))
+        blocks["w2"] += list(block_means(tr["omega"] ** 2))
+    res = {}
+    for key, b in blocks.items():
+        res[key], res[key + "_se"] = float(np.mean(b)), float(np.std(b, ddof=1) / math.sqrt(len(b)))
+    if len(per_run) > 1:
+        res["D_se"] = max(res["D_se"], float(np.std(per_run, ddof=1) / math.sqrt(len(per_run))))
+    v = np.concatenate([tr["v"] for tr in trs])
+    res.update(kurt=np.mean(v ** 4) / np.mean(v ** 2) ** 2, lags=lags, msd=np.mean(msds, axis=0),
+               msd_r=np.mean(msds_r, axis=0), v=v, D_runs=per_run, total_mass=trs[0]["total_mass"])
+    return res
 
 
 def references(total_mass):
@@ -212,7 +230,7 @@ def quick(work, v):
     10 % hot). The seeds' scatter (about 4 % for one run; the block error of one
     run, with 2D's long velocity correlations, says 2-3 %) is the error; one
     seed alone made round-off changes in the pair fail the old single-run check."""
-    runs = [analyse(simulate(os.path.join(work, f"seed{seed}"), 0.2, 20.0, seed=seed)) for seed in QUICK_SEEDS]
+    runs = [analyse([simulate(os.path.join(work, f"seed{seed}"), 0.2, 20.0, seed=seed)]) for seed in QUICK_SEEDS]
     ref = references(runs[0]["total_mass"])
     for key, limit, what in (("v2", 5.0, "<V_x^2>, Maxwell-Boltzmann with the full disk mass"),
                              ("w2", 6.0, "<omega^2>, equipartition with the full disk inertia")):
@@ -222,9 +240,15 @@ def quick(work, v):
                 what=f"{what} (mean of {len(values)} seeds +- {100 * se / mean:.2g}%)")
 
 
+def run_dir(work, dx, seed):
+    """The folder of one full run; the first seed's has no seed in its name
+    (as before there were more seeds), so that its finished runs are reused."""
+    return os.path.join(work, f"dx{dx:g}" if seed == RUNS[0][2][0] else f"dx{dx:g}_seed{seed}")
+
+
 def full(work, v, runs=RUNS):
-    """One run per dx (1 rank each, about 70 min in all here), and a T = 0 drag
-    run per dx for the Einstein relation. PASS/FAIL: the velocity variance at
+    """The runs of each dx (1 rank each, about 2 h in all here; the seeds of a
+    dx pooled), and a T = 0 drag run per dx for the Einstein relation. PASS/FAIL: the velocity variance at
     every dx (3 %); D at the first (longest) run against kB T/(eta K_dx) within 3
     standard errors; D at successive dx equal within 2 combined standard errors
     (convergence with resolution, as far as the statistics tell)."""
@@ -233,15 +257,15 @@ def full(work, v, runs=RUNS):
     import matplotlib.pyplot as plt
     out_dir = results_dir(NAME)
     results = []
-    for dx, tend in runs:
-        wd = os.path.join(work, f"dx{dx:g}")
-        res = analyse(simulate(wd, dx, tend))
+    for dx, tend, seeds in runs:
+        res = analyse([simulate(run_dir(work, dx, seed), dx, tend, seed=seed) for seed in seeds])
         ref = references(res["total_mass"])
-        ref["D_einstein"] = einstein(os.path.join(wd, "drag"), dx)
-        check_run(v, f"dx={dx:g} ({tend:g} time units)", res, ref)
-        results.append((dx, tend, res, ref))
-    dx, tend, res, ref = results[0]
-    D_T, D_T_se = einstein(os.path.join(work, f"dx{dx:g}", "drag-thermal"), dx, thermal=True)
+        ref["D_einstein"] = einstein(os.path.join(run_dir(work, dx, seeds[0]), "drag"), dx)
+        length = f"{tend:g} time units" if len(seeds) == 1 else f"{len(seeds)} runs of {tend:g} time units"
+        check_run(v, f"dx={dx:g} ({length})", res, ref)
+        results.append((dx, tend * len(seeds), res, ref))
+    dx, _, res, ref = results[0]
+    D_T, D_T_se = einstein(os.path.join(run_dir(work, dx, runs[0][2][0]), "drag-thermal"), dx, thermal=True)
     se = math.hypot(res["D_se"] / res["D"], D_T_se / D_T)
     v.check(f"{NAME} dx={dx:g}", res["D"], D_T, 300 * se, fmt=".5g",
             what=f"D vs the Einstein relation with the drag at kB T = 1, kB T/(eta K_dx(T)) (+- {100 * D_T_se / D_T:.2g}%), "

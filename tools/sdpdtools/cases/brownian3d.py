@@ -61,8 +61,8 @@ import numpy as np
 from ..lammps import TOP, cell_mass, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
-from .brownian import (BLOCKS, FIT, SCRIPT, block_slopes, finished_run, plot_velocity_pdf, sound_speed,
-                       thermal_drag_diffusion)
+from .brownian import (FIT, SCRIPT, block_means, block_slopes, finished_run, plot_velocity_pdf,
+                       sound_speed, thermal_drag_diffusion)
 
 NAME = "brownian3d"
 SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia, D vs Zick & Homsy's drag"
@@ -136,11 +136,6 @@ def trajectory(path, total_mass):
     dt = np.diff(t)[:, None]
     phi = np.concatenate((np.zeros((1, 3)), np.cumsum(0.5 * (omega[1:] + omega[:-1]) * dt, axis=0)))
     return dict(t=t, x=x, v=v, omega=omega, phi=phi, total_mass=total_mass)
-
-
-def block_means(values):
-    """the means of BLOCKS contiguous blocks of values"""
-    return np.array([b.mean() for b in np.array_split(values, BLOCKS)])
 
 
 def analyse(runs, diffusion=True):
