@@ -14,9 +14,10 @@ over the central 3/4 of the channel. The statistical error is the standard
 error of the mean of the wall stress over 5 blocks of the averaging window.
 
 Checks: splitting and explicit sub-stepping (of the lubrication, 4096 per fluid
-step, at 58.9 %) agree within two combined standard errors; 68.7 % runs stably
-with splitting for at least 1e5 steps. (Reduced from validation.md for this
-machine: one explicit comparison, 4 strain units per point.) Krieger-Dougherty (1 - phi/phimax)^(-2 phimax) with
+step) agree within two combined standard errors at every phi up to 58.9 %;
+68.7 % runs stably with splitting for at least 1e5 steps. (Reduced from
+validation.md for this machine: 4 strain units per point, one run each.)
+Finished runs in the work folder are reused. Krieger-Dougherty (1 - phi/phimax)^(-2 phimax) with
 phimax = pi/4 is printed and plotted for comparison (a bulk law: the 16-radius
 channel layers the disks, so agreement is not expected at the highest phi).
 """
@@ -59,7 +60,7 @@ def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1,
     if not placed:
         subprocess.run(base + ["--lattice", "hex", "--gap", "0.1"], check=True, capture_output=True)
     log = run(SCRIPT, wd, dict(data=data, mode=mode, nsub=nsub, tol=tol, nstrain=nstrain, skip=skip,
-                               Lx=lx), nprocs=nprocs)
+                               Lx=lx), nprocs=nprocs, reuse=True)
     rows = read_stress(os.path.join(wd, "stress.dat"))
     keep = rows[:, 1] >= skip
     sigma, se = block_mean(rows[keep, 2])
@@ -119,7 +120,7 @@ def full(work, v):
     explicit = {}
     # in-step sub-stepping of the lubrication alone (the fluid step is unchanged), with
     # counts well above c dt/(2 mu) at the smallest gaps these runs reach
-    for n, nsub in ((48, 4096),):
+    for n, nsub in ((8, 4096), (24, 4096), (40, 4096), (48, 4096)):
         explicit[n] = viscosity_run(work, n, "explicit", nstrain, skip, nsub=nsub, nprocs=2)
         report(v, NAME, explicit[n])
         agree(v, NAME, implicit[n], explicit[n])
