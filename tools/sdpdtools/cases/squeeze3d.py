@@ -36,6 +36,11 @@ both boxes, the images, the corrected forces with s_c = r_c/2, and the pair's
 default cap beta_max 1.5 (small box only; unbounded with beta_max 10's images),
 which is 6-12 % below Brenner already at s = 1-2 a (drag3d: the cap leaves an
 isolated sphere's drag 15 % low at this a/dx) and 18 % at 0.45 a.
+Resolution (session 19, printed): the small box at a/dx 6 (dx = 1/6, SPH
+alone, 2.3 -> 0.2 a, 12 min at 2 ranks), unbounded with the images measured at
+a/dx 5, gains 1-1.6 % on a/dx 5 for 0.35 <= s <= 1 a and nothing at 0.25-0.3 a
+(0.864 and 0.906 of Brenner, against 0.873 and 0.907): there only 1.25-1.8 dx
+of fluid are left in the gap at either spacing.
 Not checked, visible in the plot: when the last fluid particles are squeezed
 out of the gap (s = 0.035-0.045 a, about dx/5) SPH alone shows a transient
 spike of up to +60 %; a smaller one at s = 0.33 a.
@@ -89,19 +94,26 @@ def pair_centres(box, s0):
     return [(x0, 0.5 * box[1], 0.5 * box[2]), (box[0] - x0, 0.5 * box[1], 0.5 * box[2])]
 
 
-def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10):
+DX, FINE_DX = 0.2, 1.0 / 6.0    # the case's spacing (a/dx 5) and a finer one that tiles the boxes
+
+
+def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10, dx=DX):
     """One squeeze from s0 to s1 (a finished run of the same input in work is
-    reused): the gaps and the force of SPH alone, lambda = F/(6 pi eta a V)."""
-    wd = os.path.join(work, f"lub_b{beta_max:g}" if lub else "sph")
+    reused): the gaps and the force of SPH alone, lambda = F/(6 pi eta a V).
+    r_c = 4.5 dx (the input's h = 1.5 dx); s_c of lubricated runs is SC_RUN."""
+    name = f"lub_b{beta_max:g}" if lub else "sph"
+    wd = os.path.join(work, name if dx == DX else f"{name}_dx{dx:g}")
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.squeeze")
-    cmd = ["/usr/bin/python3", BUILDER, "--dim", "3", "--box", *map(str, box), "--dx", "0.2",
-           "--rc", "0.9", "--radius", "1", "-o", data]
+    cmd = ["/usr/bin/python3", BUILDER, "--dim", "3", "--box", *map(str, box), "--dx", str(dx),
+           "--rc", f"{4.5 * dx:.10g}", "--radius", "1", "-o", data]
     for c in centres:
         cmd += ["--at", *map(str, c)]
     subprocess.run(cmd, check=True, capture_output=True)
-    run(SCRIPT, wd, dict(data=data, lub="yes" if lub else "no", s0=s0, s1=s1, beta_max=beta_max,
-                         sc=SC_RUN), nprocs=nprocs, reuse=True)
+    variables = dict(data=data, lub="yes" if lub else "no", s0=s0, s1=s1, beta_max=beta_max, sc=SC_RUN)
+    if dx != DX:                    # the finished runs at DX were keyed without it
+        variables["dx"] = dx
+    run(SCRIPT, wd, variables, nprocs=nprocs, reuse=True)
     rows = read_fix_ave_time(os.path.join(wd, "squeeze.dat"))
     gaps = np.array([r[1] for r in rows])
     total = np.array([r[3] for r in rows])
@@ -165,6 +177,9 @@ def full(work, v):
     g15, sph15 = squeeze_run(work, BOX, centres, True, S0, S1, beta_max=1.5)
     g_wide, sph_wide = squeeze_run(os.path.join(work, "wide"), WIDE_BOX, pair_centres(WIDE_BOX, S0), False,
                                    S0, WIDE_S1)
+    # resolution: SPH alone at a/dx 6 in the small box, unbounded with the
+    # images measured at a/dx 5 (a far-field effect, additive in 1/lambda)
+    g_fine, sph_fine = squeeze_run(work, BOX, centres, False, S0, WIDE_S1, dx=FINE_DX)
     default = corrected(gaps, sph, SC_RUN)
     tuned = corrected(gaps, sph, SC_CHECK)
     corrected15 = corrected(g15, sph15, SC_RUN)
@@ -180,6 +195,11 @@ def full(work, v):
                         f"(from the {SMALL_NAME} and {WIDE_NAME} boxes)")
             # beta_max 1.5 has no wide run: its images taken as beta_max 10's, additive in 1/lambda
             free15 = 1.0 / (1.0 / at_gap(g15, sph15, s) - (1.0 / plain - 1.0 / free))
+            fine = at_gap(g_fine, sph_fine, s)
+            free_fine = 1.0 / (1.0 / fine - (1.0 / plain - 1.0 / free))
+            print(f"{NAME} s = {s} a = {s / (4.5 * FINE_DX):.2f} r_c at a/dx {1 / FINE_DX:g}: SPH alone / theory: "
+                  f"box {SMALL_NAME} {fine / ref:.3f}, unbounded (a/dx 5's images) {free_fine / ref:.3f} "
+                  f"(a/dx 5: {free / ref:.3f}) (information)", flush=True)
             print(f"{NAME} s = {s} a: SPH alone / theory: box {SMALL_NAME} {plain / ref:.3f}, "
                   f"box {WIDE_NAME} {wide / ref:.3f}, unbounded {free / ref:.3f}, with "
                   f"s_c = r_c/2 {(free + correction(s, SC_RUN)) / ref:.3f}; images of the small box "
@@ -200,21 +220,23 @@ def full(work, v):
     ratios = [image_ratio(s) for s in ratio_gaps]
     # the unbounded curve along the wide run, the ratio interpolated from a coarse grid
     # (the checks above take it at each gap)
-    free_curve = unbounded(np.interp(g_wide, gaps[::-1], sph[::-1]), sph_wide,
-                           np.interp(g_wide, ratio_gaps, ratios))
+    small_curve = np.interp(g_wide, gaps[::-1], sph[::-1])
+    free_curve = unbounded(small_curve, sph_wide, np.interp(g_wide, ratio_gaps, ratios))
+    fine_curve = 1.0 / (1.0 / np.interp(g_wide, g_fine[::-1], sph_fine[::-1]) - (1.0 / small_curve - 1.0 / free_curve))
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "squeeze3d.dat"), "w") as f:
         f.write("# gap/a  lambda = F/(6 pi eta a V): brenner  sph_alone  corrected_sc_rc/2  "
                 "corrected_sc_h/2  sph_alone_beta_max_1.5  sph_alone_wide_box  sph_alone_unbounded "
-                "(the last two nan below the wide run's end)\n")
+                f"sph_alone_unbounded_dx{FINE_DX:g} (the last three nan below the wide run's end)\n")
         for k in range(0, len(gaps), 4):
             s = gaps[k]
             if s > 0:
                 inside = s >= g_wide[-1]
                 wide = at_gap(g_wide, sph_wide, s) if inside else math.nan
                 free_s = at_gap(g_wide, free_curve, s) if inside else math.nan
+                fine_s = at_gap(g_wide, fine_curve, s) if inside else math.nan
                 f.write(f"{s:.5g} {brenner_two_spheres(s):.5g} {sph[k]:.5g} {default[k]:.5g} "
-                        f"{tuned[k]:.5g} {at_gap(g15, sph15, s):.5g} {wide:.5g} {free_s:.5g}\n")
+                        f"{tuned[k]:.5g} {at_gap(g15, sph15, s):.5g} {wide:.5g} {free_s:.5g} {fine_s:.5g}\n")
     fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
     s_th = np.logspace(-2, math.log10(2.0), 100)
     ax.loglog(s_th, [brenner_two_spheres(s) for s in s_th], "k-", lw=2, label="Brenner (exact)")
@@ -242,6 +264,8 @@ def full(work, v):
                       label=f"SPH alone, box {WIDE_NAME}")
     ratio_ax.semilogx(g_wide[keep_wide], free_curve[keep_wide] / brenner(g_wide[keep_wide]), "b-",
                       label="SPH alone, unbounded (from both boxes)")
+    ratio_ax.semilogx(g_wide[keep_wide], fine_curve[keep_wide] / brenner(g_wide[keep_wide]), "-", color="darkorange",
+                      label=f"SPH alone, a/dx {1 / FINE_DX:g}, unbounded (a/dx 5's images)")
     ratio_ax.semilogx(g15[keep15], sph15[keep15] / brenner(g15[keep15]), "c-.",
                       label=f"SPH alone, beta_max 1.5, box {SMALL_NAME}")
     ratio_ax.semilogx(ratio_gaps, [periodic_stokes.pair_images(s, BOX, brenner_two_spheres(s)) /
