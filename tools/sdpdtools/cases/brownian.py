@@ -171,6 +171,19 @@ def block_means(values):
     return np.array([b.mean() for b in np.array_split(values, BLOCKS)])
 
 
+def pool(blocks, per_run_D=()):
+    """{name: (mean, standard error)} of the pooled block values of several runs
+    ({name: list}). With a "D", its error is the larger of its blocks' and the
+    one from the scatter of the runs' own D (per_run_D), which can exceed what
+    the blocks say; D_se_blocks and D_se_runs are then added."""
+    res = {k: (float(np.mean(b)), float(np.std(b, ddof=1) / math.sqrt(len(b)))) for k, b in blocks.items()}
+    if "D" in blocks:
+        D, se_blocks = res["D"]
+        se_runs = float(np.std(per_run_D, ddof=1) / math.sqrt(len(per_run_D))) if len(per_run_D) > 1 else 0.0
+        res.update(D=(D, max(se_blocks, se_runs)), D_se_blocks=se_blocks, D_se_runs=se_runs)
+    return res
+
+
 def analyse(trs):
     """The block values of the runs trs (trajectories of the same dx) pooled:
     D, D_r, <V_x^2>, <omega^2> and their standard errors, the kurtosis of V,
@@ -191,11 +204,9 @@ def analyse(trs):
         blocks["Dr"] += list(drs)
         blocks["v2"] += list(block_means(0.5 * np.sum(tr["v"] ** 2, axis=1)))
         blocks["w2"] += list(block_means(tr["omega"] ** 2))
-    res = {}
-    for key, b in blocks.items():
-        res[key], res[key + "_se"] = float(np.mean(b)), float(np.std(b, ddof=1) / math.sqrt(len(b)))
-    if len(per_run) > 1:
-        res["D_se"] = max(res["D_se"], float(np.std(per_run, ddof=1) / math.sqrt(len(per_run))))
+    pooled, res = pool(blocks, per_run), {}
+    for key in blocks:
+        res[key], res[key + "_se"] = pooled[key]
     v = np.concatenate([tr["v"] for tr in trs])
     res.update(kurt=np.mean(v ** 4) / np.mean(v ** 2) ** 2, lags=lags, msd=np.mean(msds, axis=0),
                msd_r=np.mean(msds_r, axis=0), v=v, D_runs=per_run, total_mass=trs[0]["total_mass"])

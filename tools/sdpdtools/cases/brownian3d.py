@@ -61,7 +61,7 @@ import numpy as np
 from ..lammps import TOP, cell_mass, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
-from .brownian import (FIT, SCRIPT, block_means, block_slopes, finished_run, plot_velocity_pdf,
+from .brownian import (FIT, SCRIPT, block_means, block_slopes, finished_run, plot_velocity_pdf, pool,
                        sound_speed, thermal_drag_diffusion)
 
 NAME = "brownian3d"
@@ -159,11 +159,9 @@ def analyse(runs, diffusion=True):
             blocks["Dr"] += list(drs)
         blocks["v2"] += list(block_means(np.mean(tr["v"] ** 2, axis=1)))
         blocks["w2"] += list(block_means(np.mean(tr["omega"] ** 2, axis=1)))
-    res = {k: (np.mean(b), np.std(b, ddof=1) / math.sqrt(len(b))) for k, b in blocks.items()}
+    res = pool(blocks, per_run)
     if diffusion:
-        D, se_blocks = res["D"]
-        se_runs = np.std(per_run, ddof=1) / math.sqrt(len(per_run)) if len(per_run) > 1 else 0.0
-        res.update(D=(D, max(se_blocks, se_runs)), D_runs=per_run, D_se_blocks=se_blocks, D_se_runs=se_runs)
+        res["D_runs"] = per_run
     v = np.concatenate([tr["v"] for tr in runs])
     res.update(kurt=np.mean(v ** 4) / np.mean(v ** 2) ** 2, v=v, lags=lags, msds=msds, total_mass=runs[0]["total_mass"],
                time=sum(tr["t"][-1] - tr["t"][0] for tr in runs))
