@@ -168,6 +168,12 @@ def unbounded(small, wide, ratio):
     return (ratio - 1.0) / (ratio / wide - 1.0 / small)
 
 
+def with_images_of(lam, small, free):
+    """lambda of a run in BOX made unbounded with another BOX run's images:
+    that run's lambda there (small) and unbounded (free), additive in 1/lambda"""
+    return 1.0 / (1.0 / lam - (1.0 / small - 1.0 / free))
+
+
 def full(work, v):
     import matplotlib
     matplotlib.use("Agg")
@@ -194,9 +200,9 @@ def full(work, v):
                 v.check(NAME, free, ref, 5.0, what=f"force/(6 pi eta a V) at s = {s} a, SPH alone, unbounded "
                         f"(from the {SMALL_NAME} and {WIDE_NAME} boxes)")
             # beta_max 1.5 has no wide run: its images taken as beta_max 10's, additive in 1/lambda
-            free15 = 1.0 / (1.0 / at_gap(g15, sph15, s) - (1.0 / plain - 1.0 / free))
+            free15 = with_images_of(at_gap(g15, sph15, s), plain, free)
             fine = at_gap(g_fine, sph_fine, s)
-            free_fine = 1.0 / (1.0 / fine - (1.0 / plain - 1.0 / free))
+            free_fine = with_images_of(fine, plain, free)
             print(f"{NAME} s = {s} a = {s / (4.5 * FINE_DX):.2f} r_c at a/dx {1 / FINE_DX:g}: SPH alone / theory: "
                   f"box {SMALL_NAME} {fine / ref:.3f}, unbounded (a/dx 5's images) {free_fine / ref:.3f} "
                   f"(a/dx 5: {free / ref:.3f}) (information)", flush=True)
@@ -222,7 +228,7 @@ def full(work, v):
     # (the checks above take it at each gap)
     small_curve = np.interp(g_wide, gaps[::-1], sph[::-1])
     free_curve = unbounded(small_curve, sph_wide, np.interp(g_wide, ratio_gaps, ratios))
-    fine_curve = 1.0 / (1.0 / np.interp(g_wide, g_fine[::-1], sph_fine[::-1]) - (1.0 / small_curve - 1.0 / free_curve))
+    fine_curve = with_images_of(np.interp(g_wide, g_fine[::-1], sph_fine[::-1]), small_curve, free_curve)
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "squeeze3d.dat"), "w") as f:
         f.write("# gap/a  lambda = F/(6 pi eta a V): brenner  sph_alone  corrected_sc_rc/2  "
