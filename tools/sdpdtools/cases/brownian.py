@@ -258,7 +258,7 @@ def run_dir(work, dx, seed):
 
 
 def full(work, v, runs=RUNS):
-    """The runs of each dx (1 rank each, about 2 h in all here; the seeds of a
+    """The runs of each dx (1 rank each, about 2.5 h in all here; the seeds of a
     dx pooled), and a T = 0 drag run per dx for the Einstein relation. PASS/FAIL: the velocity variance at
     every dx (3 %); D at the first (longest) run against kB T/(eta K_dx) within 3
     standard errors; D at successive dx equal within 2 combined standard errors
