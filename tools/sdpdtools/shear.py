@@ -78,13 +78,22 @@ def read_sweep(path):
     return rows
 
 
+def mean_and_error(values):
+    """Mean of independent values and its standard error."""
+    values = np.asarray(values, float)
+    return float(values.mean()), float(values.std(ddof=1) / math.sqrt(len(values)))
+
+
+def block_means(values, nblock):
+    """The means of nblock consecutive blocks of values."""
+    return np.array([b.mean() for b in np.array_split(np.asarray(values, float), nblock)])
+
+
 def block_mean(values, nblock=5):
     """Mean and its standard error from nblock consecutive blocks."""
-    values = np.asarray(values, float)
     if len(values) < nblock:
         raise BadInput(f"only {len(values)} samples for {nblock} blocks: run longer")
-    means = np.array([b.mean() for b in np.array_split(values, nblock)])
-    return float(means.mean()), float(means.std(ddof=1) / math.sqrt(nblock))
+    return mean_and_error(block_means(values, nblock))
 
 
 def shear_rate(y, vx, ly, fraction=0.75):

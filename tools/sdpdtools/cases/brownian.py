@@ -35,6 +35,7 @@ import numpy as np
 
 from ..lammps import TOP, cell_mass, data_atoms, finished, run, read_rows
 from ..report import results_dir, save_png
+from ..shear import block_means, mean_and_error
 
 NAME = "brownian"
 SUMMARY = "T1: Brownian disk: Maxwell-Boltzmann with the full mass, D vs the Einstein relation, dx convergence"
@@ -66,7 +67,7 @@ def thermal_drag_diffusion(work, g, total_mass, settle):
     block means of V in drag.dat, the first settle blocks dropped: (mean,
     standard error)"""
     D = KT * np.array(read_rows(os.path.join(work, "drag.dat")))[settle:, 1] / (g * total_mass)
-    return D.mean(), D.std(ddof=1) / math.sqrt(len(D))
+    return mean_and_error(D)
 
 
 def einstein(work, dx, thermal=False):
@@ -166,20 +167,15 @@ def block_slopes(t, x, dim, lo, hi):
     return np.array(ds), lags, msd(x, maxlag)
 
 
-def block_means(values):
-    """the means of BLOCKS contiguous blocks of values"""
-    return np.array([b.mean() for b in np.array_split(values, BLOCKS)])
-
-
 def pool(blocks, per_run_D=()):
     """{name: (mean, standard error)} of the pooled block values of several runs
     ({name: list}). With a "D", its error is the larger of its blocks' and the
     one from the scatter of the runs' own D (per_run_D), which can exceed what
     the blocks say; D_se_blocks and D_se_runs are then added."""
-    res = {k: (float(np.mean(b)), float(np.std(b, ddof=1) / math.sqrt(len(b)))) for k, b in blocks.items()}
+    res = {k: mean_and_error(b) for k, b in blocks.items()}
     if "D" in blocks:
         D, se_blocks = res["D"]
-        se_runs = float(np.std(per_run_D, ddof=1) / math.sqrt(len(per_run_D))) if len(per_run_D) > 1 else 0.0
+        se_runs = mean_and_error(per_run_D)[1] if len(per_run_D) > 1 else 0.0
         res.update(D=(D, max(se_blocks, se_runs)), D_se_blocks=se_blocks, D_se_runs=se_runs)
     return res
 
@@ -202,8 +198,8 @@ def analyse(trs):
         msds_r.append(mr)
         blocks["D"] += list(ds)
         blocks["Dr"] += list(drs)
-        blocks["v2"] += list(block_means(0.5 * np.sum(tr["v"] ** 2, axis=1)))
-        blocks["w2"] += list(block_means(tr["omega"] ** 2))
+        blocks["v2"] += list(block_means(0.5 * np.sum(tr["v"] ** 2, axis=1), BLOCKS))
+        blocks["w2"] += list(block_means(tr["omega"] ** 2, BLOCKS))
     pooled, res = pool(blocks, per_run), {}
     for key in blocks:
         res[key], res[key + "_se"] = pooled[key]
@@ -245,8 +241,8 @@ def quick(work, v):
     ref = references(runs[0]["total_mass"])
     for key, limit, what in (("v2", 5.0, "<V_x^2>, Maxwell-Boltzmann with the full disk mass"),
                              ("w2", 6.0, "<omega^2>, equipartition with the full disk inertia")):
-        values = np.array([r[key] for r in runs])
-        mean, se = values.mean(), values.std(ddof=1) / math.sqrt(len(values))
+        values = [r[key] for r in runs]
+        mean, se = mean_and_error(values)
         v.check(NAME + "-quick", mean, ref[key], limit, fmt=".5g",
                 what=f"{what} (mean of {len(values)} seeds +- {100 * se / mean:.2g}%)")
 

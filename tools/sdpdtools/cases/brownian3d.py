@@ -61,8 +61,9 @@ import numpy as np
 from ..lammps import TOP, cell_mass, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
-from .brownian import (FIT, SCRIPT, block_means, block_slopes, finished_run, plot_velocity_pdf, pool,
-                       sound_speed, thermal_drag_diffusion)
+from ..shear import block_means, mean_and_error
+from .brownian import (BLOCKS, FIT, SCRIPT, block_slopes, finished_run, plot_velocity_pdf, pool, sound_speed,
+                       thermal_drag_diffusion)
 
 NAME = "brownian3d"
 SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia, D vs Zick & Homsy's drag"
@@ -157,8 +158,8 @@ def analyse(runs, diffusion=True):
             per_run.append(float(np.mean(ds)))
             blocks["D"] += list(ds)
             blocks["Dr"] += list(drs)
-        blocks["v2"] += list(block_means(np.mean(tr["v"] ** 2, axis=1)))
-        blocks["w2"] += list(block_means(np.mean(tr["omega"] ** 2, axis=1)))
+        blocks["v2"] += list(block_means(np.mean(tr["v"] ** 2, axis=1), BLOCKS))
+        blocks["w2"] += list(block_means(np.mean(tr["omega"] ** 2, axis=1), BLOCKS))
     res = pool(blocks, per_run)
     if diffusion:
         res["D_runs"] = per_run
@@ -229,7 +230,7 @@ def fluid_viscosity(work):
                                tend=VISC_TEND, nblk=VISC_TEND), reuse=True)
     amp = np.array(read_rows(os.path.join(work, "amp.dat")))[VISC_SETTLE:, 1]
     nus = VISC_G / (amp * (2 * math.pi / L) ** 2)
-    return nus.mean(), nus.std(ddof=1) / math.sqrt(len(nus))
+    return mean_and_error(nus)
 
 
 def check_equipartition(v, case, res, ref, limits):
