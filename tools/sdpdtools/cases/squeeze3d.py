@@ -97,16 +97,21 @@ def pair_centres(box, s0):
 DX, FINE_DX = 0.2, 1.0 / 6.0    # the case's spacing (a/dx 5) and a finer one that tiles the boxes
 
 
+def cutoff(dx):
+    """r_c of in.squeeze3d: 3 h, h = 1.5 dx"""
+    return 4.5 * dx
+
+
 def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10, dx=DX):
     """One squeeze from s0 to s1 (a finished run of the same input in work is
     reused): the gaps and the force of SPH alone, lambda = F/(6 pi eta a V).
-    r_c = 4.5 dx (the input's h = 1.5 dx); s_c of lubricated runs is SC_RUN."""
+    s_c of lubricated runs is SC_RUN."""
     name = f"lub_b{beta_max:g}" if lub else "sph"
     wd = os.path.join(work, name if dx == DX else f"{name}_dx{dx:g}")
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.squeeze")
     cmd = ["/usr/bin/python3", BUILDER, "--dim", "3", "--box", *map(str, box), "--dx", str(dx),
-           "--rc", f"{4.5 * dx:.10g}", "--radius", "1", "-o", data]
+           "--rc", f"{cutoff(dx):.10g}", "--radius", "1", "-o", data]
     for c in centres:
         cmd += ["--at", *map(str, c)]
     subprocess.run(cmd, check=True, capture_output=True)
@@ -203,7 +208,7 @@ def full(work, v):
             free15 = with_images_of(at_gap(g15, sph15, s), plain, free)
             fine = at_gap(g_fine, sph_fine, s)
             free_fine = with_images_of(fine, plain, free)
-            print(f"{NAME} s = {s} a = {s / (4.5 * FINE_DX):.2f} r_c at a/dx {1 / FINE_DX:g}: SPH alone / theory: "
+            print(f"{NAME} s = {s} a = {s / cutoff(FINE_DX):.2f} r_c at a/dx {1 / FINE_DX:g}: SPH alone / theory: "
                   f"box {SMALL_NAME} {fine / ref:.3f}, unbounded (a/dx 5's images) {free_fine / ref:.3f} "
                   f"(a/dx 5: {free / ref:.3f}) (information)", flush=True)
             print(f"{NAME} s = {s} a: SPH alone / theory: box {SMALL_NAME} {plain / ref:.3f}, "
