@@ -4,22 +4,33 @@ Box 16 x 16 between no-slip walls moving at -+vw (gammadot = 0.10575), disks of
 radius 1 (8 ... 56 of them: phi = 9.8 ... 68.7 %), dx = 0.2, eta = 8.46, c = 50,
 repulsion F0 = 0.894645, 1/tau = 0.01, fix lubricate/split with tol 1e-3,
 pair beta_max 1.5 (see examples/shear_thickening/in.shear). Disks start at
-random (minimum gap 0.05) where random placement succeeds (phi <~ 0.5), else on
-shifted rows 0.1 from the walls (tools/build_suspension --lattice hex); a
-lattice start shears in layers and gives far too low a viscosity (2.9 instead
+random (minimum gap 0.05) where random placement succeeds (phi <~ 0.5), else
+from shifted rows 0.1 from the walls shaken into disorder by 2000 hard-disk
+Monte Carlo sweeps (tools/build_suspension --lattice hex --mc-sweeps); the
+rows themselves shear in layers and give far too low a viscosity (2.9 instead
 of 4.9 at phi = 0.491). Full runs: 4 strain units (7.1 at 68.7 %, 1e5 steps),
-the first 1.5 discarded. Relative viscosity = wall shear stress / (eta * effective shear rate),
+the first 1.5 discarded, i.e. an averaging window of 2.5 strain units (5.6 at
+68.7 %). Relative viscosity = wall shear stress / (eta * effective shear rate),
 the shear rate fitted to the fluid velocity profile (fix ave/chunk, 32 layers)
-over the central 3/4 of the channel. The statistical error is the standard
-error of the mean of the wall stress over 5 blocks of the averaging window.
+over the central 3/4 of the channel.
+
+Statistical errors: each phi is run with splitting from 3 independent starts
+(place()). One run's error is the standard error of the mean of the wall
+stress over 5 blocks of its window; it understates a point's error, since runs
+from different starts scatter by several times that (measured 4-12 times at
+phi = 0.295). A point's eta_r is the mean of its starts, its error the larger
+of the standard error from their scatter and from their block errors.
 
 Checks: splitting and explicit sub-stepping (of the lubrication, 4096 per fluid
-step) agree within two combined standard errors at every phi up to 58.9 %;
-68.7 % runs stably with splitting for at least 1e5 steps. (Reduced from
-validation.md for this machine: 4 strain units per point, one run each.)
-Finished runs in the work folder are reused. Krieger-Dougherty (1 - phi/phimax)^(-2 phimax) with
-phimax = pi/4 is printed and plotted for comparison (a bulk law: the 16-radius
-channel layers the disks, so agreement is not expected at the highest phi).
+step) from the same (first) start agree within two combined block errors at
+every phi up to 58.9 % (the pair differs by the integrator alone, so its
+difference is compared with the runs' own errors); 68.7 % runs stably with
+splitting for at least 1e5 steps from every start. (Reduced from validation.md
+for this machine: 4 strain units per run, 3 starts per point.) Finished runs
+in the work folder are reused. Krieger-Dougherty (1 - phi/phimax)^(-2 phimax)
+with phimax = pi/4 is printed and plotted for comparison (a bulk law: the
+16-radius channel layers the disks, so agreement is not expected at the
+highest phi).
 """
 import math
 import os
@@ -29,52 +40,70 @@ import numpy as np
 
 from ..lammps import TOP, run
 from ..report import results_dir, save_png
-from ..shear import block_mean, read_chunks, read_stress, shear_rate
+from ..shear import mean_and_error, read_chunks, read_stress, viscosity
 
 NAME = "confined_viscosity"
 SUMMARY = "M2: confined suspension viscosity, splitting vs explicit, stable at 68.7 %"
 SCRIPT = os.path.join(TOP, "examples", "shear_thickening", "in.shear")
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 ETA, GAMMADOT, LY = 8.46, 0.10575, 16.0
+MC_SWEEPS = 2000
+STARTS = 3          # independent starts per phi
 
 
 def krieger_dougherty(phi, phimax=math.pi / 4):
     return (1.0 - phi / phimax) ** (-2.0 * phimax)
 
 
-def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1, lx=16.0):
-    tag = f"n{count}_{mode}" + (f"{nsub}" if mode == "explicit" else "")
+def place(wd, count, lx, start):
+    """Write start configuration number `start` (0, 1, ...) of `count` disks and
+    return its data file: random placement (minimum gap 0.05) with the first of
+    the seeds 10 start + 1 ... 10 start + 5 that succeeds (phi <~ 0.5), else the
+    shifted rows shaken by MC_SWEEPS hard-disk Monte Carlo sweeps (gap 0.1, seed
+    10 start + 1). The file name says which, so a reused run had the same start."""
+    base = ["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(lx), str(LY), "--dx", "0.2",
+            "--rc", "0.9", "--radius", "1", "--count", str(count), "--walls"]
+    for seed in range(10 * start + 1, 10 * start + 6):
+        data = os.path.join(wd, f"data.random_seed{seed}")
+        if subprocess.run(base + ["--gap", "0.05", "--seed", str(seed), "-o", data],
+                          capture_output=True).returncode == 0:
+            return data
+    seed = 10 * start + 1
+    data = os.path.join(wd, f"data.rows_mc{MC_SWEEPS}_seed{seed}")
+    subprocess.run(base + ["--lattice", "hex", "--gap", "0.1", "--mc-sweeps", str(MC_SWEEPS),
+                           "--seed", str(seed), "-o", data], check=True, capture_output=True)
+    return data
+
+
+def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1, lx=16.0, start=0):
+    tag = f"n{count}_{mode}" + (f"{nsub}" if mode == "explicit" else "") + (f"_start{start}" if start else "")
     wd = os.path.join(work, tag)
     os.makedirs(wd, exist_ok=True)
-    data = os.path.join(wd, "data.suspension")
-    base = ["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(lx), str(LY), "--dx", "0.2",
-            "--rc", "0.9", "--radius", "1", "--count", str(count), "--walls", "-o", data]
-    # random placement where it is possible (phi <~ 0.5; a lattice start shears in
-    # layers and gives a viscosity far too low, measured 2.9 instead of 4.9 at
-    # phi = 0.491), shifted rows above
-    placed = False
-    for seed in range(1, 6):
-        if subprocess.run(base + ["--gap", "0.05", "--seed", str(seed)], capture_output=True).returncode == 0:
-            placed = True
-            break
-    if not placed:
-        subprocess.run(base + ["--lattice", "hex", "--gap", "0.1"], check=True, capture_output=True)
+    data = place(wd, count, lx, start)
     log = run(SCRIPT, wd, dict(data=data, mode=mode, nsub=nsub, tol=tol, nstrain=nstrain, skip=skip,
                                Lx=lx), nprocs=nprocs, reuse=True)
     rows = read_stress(os.path.join(wd, "stress.dat"))
-    keep = rows[:, 1] >= skip
-    sigma, se = block_mean(rows[keep, 2])
-    prof = read_chunks(os.path.join(wd, "profile.dat"))
-    y, vx = prof[:, 0], prof[:, 2]
-    slope = shear_rate(y, vx, LY)[0]
-    phi = count * math.pi / (lx * LY)
     if not np.all(np.isfinite(rows[:, 2])):
         raise RuntimeError(f"{wd}: the wall stress is not finite (the run blew up)")
+    prof = read_chunks(os.path.join(wd, "profile.dat"))
+    visc = viscosity(rows, prof, ETA, LY, skip)
     loop = [l for l in log.splitlines() if l.startswith("Loop time")]
-    return dict(phi=phi, count=count, mode=mode, nsub=nsub, eta_r=sigma / (ETA * slope),
-                se=se / (ETA * slope), slope=slope, sweeps=float(rows[keep, 3].mean()),
+    return dict(phi=count * math.pi / (lx * LY), count=count, mode=mode, nsub=nsub, start=start,
+                data=os.path.basename(data), eta_r=visc["eta_r"], se=visc["eta_r_se"],
+                slope=visc["shear_rate"], sweeps=float(rows[rows[:, 1] >= skip, 3].mean()),
                 min_gap=float(rows[:, 4].min()), steps=int(rows[-1, 0]),
-                wall=float(loop[-1].split()[3]) if loop else float("nan"), y=y, vx=vx)
+                wall=float(loop[-1].split()[3]) if loop else float("nan"), y=prof[:, 0], vx=prof[:, 2])
+
+
+def point(runs):
+    """eta_r of one phi from runs of independent starts: the mean and its standard
+    error, the larger of the one from the scatter of the runs' values and the one
+    from their block errors (one run's blocks understate it: the start matters
+    more); both are returned as well."""
+    mean, se_scatter = mean_and_error([r["eta_r"] for r in runs])
+    se_blocks = math.sqrt(sum(r["se"] ** 2 for r in runs)) / len(runs)
+    return dict(phi=runs[0]["phi"], eta_r=mean, se=max(se_scatter, se_blocks),
+                se_scatter=se_scatter, se_blocks=se_blocks, starts=len(runs))
 
 
 def report(v, case, r):
@@ -102,50 +131,74 @@ def quick(work, v):
     agree(v, NAME + "-quick", a, b)
 
 
+def report_point(v, case, pt):
+    print(f"{case} phi = {pt['phi']:.3f} splitting, {pt['starts']} starts: eta_r = {pt['eta_r']:.4g} "
+          f"+- {pt['se']:.2g} (standard error from the starts' scatter {pt['se_scatter']:.2g}, "
+          f"from their blocks {pt['se_blocks']:.2g}), Krieger-Dougherty "
+          f"{krieger_dougherty(pt['phi']):.4g} (information)", flush=True)
+
+
 def full(work, v):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     counts = [8, 24, 40, 48, 56]
     nstrain, skip = 4.0, 1.5
-    implicit = {}
+    implicit, points = {}, {}
     for n in counts:
         # 68.7 %: long enough for 1e5 steps
         strain = 7.1 if n == 56 else nstrain
-        implicit[n] = viscosity_run(work, n, "implicit", strain, skip, nprocs=2)
-        report(v, NAME, implicit[n])
-    long = implicit[56]
-    v.check_abs(NAME, max(0.0, 1e5 - long["steps"]), 0.0,
-                what=f"phi = 0.687 with splitting: steps short of 1e5 (ran {long['steps']} stably)")
+        implicit[n] = [viscosity_run(work, n, "implicit", strain, skip, nprocs=2, start=k)
+                       for k in range(STARTS)]
+        for r in implicit[n]:
+            report(v, NAME, r)
+        points[n] = point(implicit[n])
+        report_point(v, NAME, points[n])
+    shortest = min(implicit[56], key=lambda r: r["steps"])
+    v.check_abs(NAME, max(0.0, 1e5 - shortest["steps"]), 0.0,
+                what=f"phi = 0.687 with splitting, {STARTS} starts: steps short of 1e5 "
+                f"(the shortest ran {shortest['steps']} stably)")
     explicit = {}
     # in-step sub-stepping of the lubrication alone (the fluid step is unchanged), with
-    # counts well above c dt/(2 mu) at the smallest gaps these runs reach
+    # counts well above c dt/(2 mu) at the smallest gaps these runs reach; each from
+    # the first start of its splitting runs, so the pair differs by the integrator alone
     for n, nsub in ((8, 4096), (24, 4096), (40, 4096), (48, 4096)):
         explicit[n] = viscosity_run(work, n, "explicit", nstrain, skip, nsub=nsub, nprocs=2)
         report(v, NAME, explicit[n])
-        agree(v, NAME, implicit[n], explicit[n])
+        agree(v, NAME, implicit[n][0], explicit[n])
 
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "viscosity.dat"), "w") as f:
-        f.write("# phi count mode nsub eta_r se shear_rate mean_sweeps min_gap steps wall_s KD\n")
-        for r in list(implicit.values()) + list(explicit.values()):
-            f.write(f"{r['phi']:.4f} {r['count']} {r['mode']} {r['nsub']} {r['eta_r']:.5g} {r['se']:.3g} "
-                    f"{r['slope']:.5g} {r['sweeps']:.4g} {r['min_gap']:.4g} {r['steps']} {r['wall']:.0f} "
-                    f"{krieger_dougherty(r['phi']):.5g}\n")
+        f.write("# runs: phi count mode nsub start eta_r se shear_rate mean_sweeps min_gap steps wall_s KD data\n")
+        for r in [r for n in counts for r in implicit[n]] + list(explicit.values()):
+            f.write(f"{r['phi']:.4f} {r['count']} {r['mode']} {r['nsub']} {r['start']} {r['eta_r']:.5g} "
+                    f"{r['se']:.3g} {r['slope']:.5g} {r['sweeps']:.4g} {r['min_gap']:.4g} {r['steps']} "
+                    f"{r['wall']:.0f} {krieger_dougherty(r['phi']):.5g} {r['data']}\n")
+    with open(os.path.join(out_dir, "viscosity_points.dat"), "w") as f:
+        f.write(f"# splitting, mean of {STARTS} starts per phi: phi eta_r se se_scatter se_blocks KD\n")
+        for pt in points.values():
+            f.write(f"{pt['phi']:.4f} {pt['eta_r']:.5g} {pt['se']:.3g} {pt['se_scatter']:.3g} "
+                    f"{pt['se_blocks']:.3g} {krieger_dougherty(pt['phi']):.5g}\n")
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
     ph = np.linspace(0, 0.72, 100)
     ax.semilogy(ph, krieger_dougherty(ph), "k-", label="Krieger-Dougherty, phimax = pi/4")
-    for res, mk, lab in ((implicit, "o", "splitting (tol 1e-3)"), (explicit, "x", "explicit sub-steps")):
-        ax.errorbar([r["phi"] for r in res.values()], [r["eta_r"] for r in res.values()],
-                    yerr=[2 * r["se"] for r in res.values()], fmt=mk, label=lab, capsize=3)
+    every = [r for n in counts for r in implicit[n]]
+    ax.plot([r["phi"] for r in every], [r["eta_r"] for r in every], ".", color="0.6",
+            label="splitting, single starts")
+    ax.errorbar([p["phi"] for p in points.values()], [p["eta_r"] for p in points.values()],
+                yerr=[2 * p["se"] for p in points.values()], fmt="o", capsize=3,
+                label=f"splitting, mean of {STARTS} starts")
+    ax.errorbar([r["phi"] for r in explicit.values()], [r["eta_r"] for r in explicit.values()],
+                yerr=[2 * r["se"] for r in explicit.values()], fmt="x", capsize=3,
+                label="explicit sub-steps (first start)")
     ax.set_xlabel("phi")
-    ax.set_ylabel("relative viscosity")
-    ax.legend()
+    ax.set_ylabel("relative viscosity (error bars: 2 s.e.)")
+    ax.legend(fontsize=8)
     for n in counts:
-        r = implicit[n]
+        r = implicit[n][0]
         bx.plot(r["vx"], r["y"], "-", label=f"phi = {r['phi']:.3f}")
     bx.plot([-0.5 * GAMMADOT * LY, 0.5 * GAMMADOT * LY], [0, LY], "k:", label="imposed")
-    bx.set_xlabel("fluid vx")
+    bx.set_xlabel("fluid vx (first start)")
     bx.set_ylabel("y")
     bx.legend(fontsize=7)
     save_png(fig, os.path.join(out_dir, "confined_viscosity.png"))
