@@ -55,13 +55,13 @@ def krieger_dougherty(phi, phimax=math.pi / 4):
     return (1.0 - phi / phimax) ** (-2.0 * phimax)
 
 
-def place(wd, count, lx, start):
-    """Write start configuration number `start` (0, 1, ...) of `count` disks and
-    return its data file: random placement (minimum gap 0.05) with the first of
+def place(wd, count, lx, start, ly=LY):
+    """Write start configuration number `start` (0, 1, ...) of `count` disks in
+    the lx x ly channel and return its data file: random placement (minimum gap 0.05) with the first of
     the seeds 10 start + 1 ... 10 start + 5 that succeeds (phi <~ 0.5), else the
     shifted rows shaken by MC_SWEEPS hard-disk Monte Carlo sweeps (gap 0.1, seed
     10 start + 1). The file name says which, so a reused run had the same start."""
-    base = ["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(lx), str(LY), "--dx", "0.2",
+    base = ["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(lx), str(ly), "--dx", "0.2",
             "--rc", "0.9", "--radius", "1", "--count", str(count), "--walls"]
     for seed in range(10 * start + 1, 10 * start + 6):
         data = os.path.join(wd, f"data.random_seed{seed}")
@@ -167,10 +167,11 @@ def full(work, v):
         report(v, NAME, explicit[n])
         agree(v, NAME, implicit[n][0], explicit[n])
 
+    every = [r for n in counts for r in implicit[n]]
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "viscosity.dat"), "w") as f:
         f.write("# runs: phi count mode nsub start eta_r se shear_rate mean_sweeps min_gap steps wall_s KD data\n")
-        for r in [r for n in counts for r in implicit[n]] + list(explicit.values()):
+        for r in every + list(explicit.values()):
             f.write(f"{r['phi']:.4f} {r['count']} {r['mode']} {r['nsub']} {r['start']} {r['eta_r']:.5g} "
                     f"{r['se']:.3g} {r['slope']:.5g} {r['sweeps']:.4g} {r['min_gap']:.4g} {r['steps']} "
                     f"{r['wall']:.0f} {krieger_dougherty(r['phi']):.5g} {r['data']}\n")
@@ -182,7 +183,6 @@ def full(work, v):
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
     ph = np.linspace(0, 0.72, 100)
     ax.semilogy(ph, krieger_dougherty(ph), "k-", label="Krieger-Dougherty, phimax = pi/4")
-    every = [r for n in counts for r in implicit[n]]
     ax.plot([r["phi"] for r in every], [r["eta_r"] for r in every], ".", color="0.6",
             label="splitting, single starts")
     ax.errorbar([p["phi"] for p in points.values()], [p["eta_r"] for p in points.values()],
