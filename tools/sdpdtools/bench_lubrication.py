@@ -176,15 +176,14 @@ def compare(work, out, name, data, strain, prefix, init):
 
 def sweep_run(work, count, box, tol, strain=1.0, skip=0.5):
     """Mean sweep count per step of fix lubricate/split in the M2 setup (walls,
-    disks on shifted rows, gap 0.1) after skip strain units; also the wall time."""
+    M2's first start: random disks, or shaken rows where random placement fails)
+    after skip strain units; also the wall time."""
+    from .cases.confined_viscosity import place
     from .shear import read_stress
     tag = f"n{count}_L{box:g}_tol{tol:g}"
     wd = os.path.join(work, tag)
     os.makedirs(wd, exist_ok=True)
-    data = os.path.join(wd, "data.suspension")
-    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(box), str(box), "--dx", "0.2",
-                    "--rc", "0.9", "--radius", "1", "--count", str(count), "--lattice", "hex", "--walls",
-                    "--gap", "0.1", "-o", data], check=True, capture_output=True)
+    data = place(wd, count, box, 0, ly=box)
     log = run(CONFINED, wd, dict(data=data, Lx=box, Ly=box, tol=tol, nstrain=strain, skip=skip))
     rows = read_stress(os.path.join(wd, "stress.dat"))
     keep = rows[:, 1] >= skip
