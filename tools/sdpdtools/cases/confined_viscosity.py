@@ -14,7 +14,7 @@ the first 1.5 discarded, i.e. an averaging window of 2.5 strain units (5.6 at
 the shear rate fitted to the fluid velocity profile (fix ave/chunk, 32 layers)
 over the central 3/4 of the channel.
 
-Statistical errors: each phi is run with splitting from 5 independent starts
+Statistical errors: each phi is run with splitting from 8 independent starts
 (place()). One run's error is the standard error of the mean of the wall
 stress over 5 blocks of its window; it understates a point's error, since runs
 from different starts scatter by several times that (measured 4-12 times at
@@ -26,7 +26,7 @@ step) from the same (first) start agree within two combined block errors at
 every phi up to 58.9 % (the pair differs by the integrator alone, so its
 difference is compared with the runs' own errors); 68.7 % runs stably with
 splitting for at least 1e5 steps from every start. (Reduced from validation.md
-for this machine: 4 strain units per run, 5 starts per point.) Finished runs
+for this machine: 4 strain units per run, 8 starts per point.) Finished runs
 in the work folder are reused. Krieger-Dougherty (1 - phi/phimax)^(-2 phimax)
 with phimax = pi/4 is printed and plotted for comparison (a bulk law: the
 16-radius channel layers the disks, so agreement is not expected at the
@@ -48,7 +48,7 @@ SCRIPT = os.path.join(TOP, "examples", "shear_thickening", "in.shear")
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 ETA, GAMMADOT, LY = 8.46, 0.10575, 16.0
 MC_SWEEPS = 2000
-STARTS = 5          # independent starts per phi
+STARTS = 8          # independent starts per phi
 
 
 def krieger_dougherty(phi, phimax=math.pi / 4):
