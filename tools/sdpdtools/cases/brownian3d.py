@@ -17,12 +17,13 @@ the T = 0 drag to it (pb 0: 0.963 at a/dx 6.3, 0.980 at 8) but not the thermal
 one (0.905 at a/dx 6.3). About half the thermal deficit is the fluid's own
 viscosity: 0.94 of the input in Kolmogorov flow at kB T = 1 (in.kolmogorov;
 results/drag_settings.txt), measured by fluid_viscosity as a step of the case.
-Four seeds (results/summary.txt): D is 3.1 % above the Einstein value with
-the thermal drag, 8.6 % above Zick & Homsy's with the measured viscosity, 15.6 %
-above it with the input one. The seeds scatter more than their block errors
-say (three gave chi^2 ~ 9 on 2 degrees of freedom), so D's standard error is
-the larger of the blocks' and the scatter's: 2.9 % with four seeds (4.0 % with
-three).
+Four seeds (results/summary.txt): D is 3.1 % above the Einstein value with the
+thermal drag, 3.6 % above it with the T = 0 drag of the same settings (K_dx
+0.896 of Zick & Homsy's, session 21), 8.6 % above Zick & Homsy's with the
+measured viscosity, 15.6 % above it with the input one. The seeds scatter more
+than their block errors say (three gave chi^2 ~ 9 on 2 degrees of freedom), so
+D's standard error is the larger of the blocks' and the scatter's: 2.9 % with
+four seeds (4.0 % with three).
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
@@ -41,11 +42,17 @@ Checks, each with a standard error from block averages pooled over the runs
   eta_eff, measured without the sphere in Kolmogorov flow (fluid_viscosity),
   3 %: Stokes-Einstein as a rheologist would test it, with the viscosity
   measured rather than the one put in;
-- D against the Einstein relation with the drag K_dx this model has at the same
-  dx (a T = 0 drag run, drag3d's), 3 standard errors: the thermal scheme alone;
+- D against the Einstein relation with the drag K_dx of the sphere held fixed
+  at T = 0 with the runs' own pair settings, cap and time step
+  (held_sphere_einstein), 3 combined standard errors: the thermal scheme alone.
+  Until session 20 K_dx came from drag3d's B1 run, a different model here (pb
+  0.05 rho c^2, c = 10, the lattice relaxed first): 0.977 of Zick & Homsy's
+  drag against 0.897 with the runs' pb 0, so that check failed by the
+  background pressure, not by the noise;
 - D against the Einstein relation with the drag K_T of the sphere held fixed in
-  the thermal fluid with the same pair settings (thermal_einstein), 3 combined
-  standard errors: fluctuation-dissipation with no T = 0 reference in between;
+  the thermal fluid with the same settings (held_sphere_einstein at kB T = 1), 3
+  combined standard errors: fluctuation-dissipation with no T = 0 reference in
+  between;
 - printed: D_r beside the unbounded kB T/(8 pi eta a^3).
 In a periodic box with zero total momentum the Einstein relation is
 D = kB T V/(g M_total) for the fixed-sphere drag run driven by a body force g on
@@ -178,41 +185,31 @@ def references(total_mass):
 PER_SIDE = 15      # drag3d's per_side for the bcc lattice of CELLS cells
 
 
-# twice drag3d's settle time here; the drag still creeps up slowly (last quarter
-# 95.62 at t = 28, 96.85 at t = 60, its quarter before 96.21): K_dx is uncertain by ~1 %
-EINSTEIN_TEND = 60.0
+# the drag of the sphere held fixed: mean fluid speed ~1.5 (Re 0.075, Ma 0.009);
+# 1-unit blocks, the first 2 dropped (start-up and equilibration). In the
+# thermal fluid the block mean of V scatters by ~2 % (the fluid's thermal mean
+# velocity, 0.18, over its drag relaxation time 0.012); at T = 0 by ~1 % (the
+# slow rearrangement of the particles under the flow at pb 0)
+HELD_V, HELD_SETTLE = 1.5, 2
+THERMAL_DRAG_BLOCKS, EINSTEIN_BLOCKS = 14, 8
 
 
-def einstein(work):
-    """kB T/(eta K_dx), K_dx the drag of a fixed sphere in the same cell at the
-    same dx and extrapolation cap (drag3d's T = 0 run, ~6 min, reused when
-    finished), and K_dx over the quarter before"""
-    K, K_before, a_dx = drag3d.drag(work, C, PER_SIDE, tend=EINSTEIN_TEND, beta_max=BETA_MAX)
-    assert abs(a_dx - 1 / DX) < 1e-9 * a_dx, "drag3d's lattice differs from this case's"
-    return KT / (NU * K), K, K_before
-
-
-# the drag in the thermal fluid: mean fluid speed ~1.5 (Re 0.075, Ma 0.009);
-# 1-unit blocks, the first 2 dropped (start-up and equilibration); the block
-# mean of V scatters by ~2 % (the fluid's thermal mean velocity, 0.18, over
-# its drag relaxation time 0.012)
-THERMAL_DRAG_V, THERMAL_DRAG_BLOCKS, THERMAL_DRAG_SETTLE = 1.5, 14, 2
-
-
-def thermal_einstein(work):
-    """kB T/(eta K_T) and its standard error: K_T the drag of the sphere held
-    fixed in the thermal fluid with the Brownian runs' pair settings, cap and
-    time step (in.drag3d at kB T = 1, flow driven by a body force g on the
-    fluid; K_T = g M_total/<V> exactly, as the mean force balances g M_fluid),
-    THERMAL_DRAG_BLOCKS time units (~30 min on one core, reused when finished)"""
+def held_sphere_einstein(work, T, blocks):
+    """kB T/(eta K) and its standard error, K the drag of the sphere held fixed
+    in the cell with the Brownian runs' pair settings, cap and time step
+    (in.drag3d, flow driven by a body force g on the fluid; K = g M_total/<V>
+    exactly, as the mean force balances g M_fluid), at temperature T: kB T = 1
+    (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
+    same model without noise; ~7 min for 8), blocks time units, reused when
+    finished"""
     L_box, dx, data = drag3d.setup(work, C, PER_SIDE, "bcc")
     assert abs(L_box - L) < 1e-12 and abs(dx - DX) < 1e-9 * DX, "drag3d's cell differs from this case's"
     total_mass = cell_mass(data, DX, 3, SPHERE)
-    g = THERMAL_DRAG_V * NU * drag3d.reference(C) / total_mass
+    g = HELD_V * NU * drag3d.reference(C) / total_mass
     run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=sound_speed(DX, dim=3),
-                                  T=KT, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=DT_FACTOR,
-                                  tend=float(THERMAL_DRAG_BLOCKS), nblk=THERMAL_DRAG_BLOCKS), reuse=True)
-    return thermal_drag_diffusion(work, g, total_mass, THERMAL_DRAG_SETTLE)
+                                  T=T, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=DT_FACTOR,
+                                  tend=float(blocks), nblk=blocks), reuse=True)
+    return thermal_drag_diffusion(work, g, total_mass, HELD_SETTLE)
 
 
 KOLMOGOROV = os.path.join(TOP, "examples", "validation", NAME, "in.kolmogorov")
@@ -276,8 +273,8 @@ def report(work, v, runs, seeds, tend):
     import matplotlib.pyplot as plt
     res = analyse(runs)
     ref = references(res["total_mass"])
-    D_dx, K_dx, K_before = einstein(os.path.join(work, "drag"))
-    D_T, D_T_se = thermal_einstein(os.path.join(work, "drag-thermal"))
+    D_dx, D_dx_se = held_sphere_einstein(os.path.join(work, "drag-T0"), 0.0, EINSTEIN_BLOCKS)
+    D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal"), KT, THERMAL_DRAG_BLOCKS)
     nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity"))
     D_eff = ref["D"] * NU / nu_eff
     case = f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau)"
@@ -290,21 +287,19 @@ def report(work, v, runs, seeds, tend):
             what=f"D vs kB T/(6 pi eta_eff a lambda), eta_eff = {nu_eff:.4g} +- {100 * nu_se / nu_eff:.2g}% the "
                  f"thermal fluid's own viscosity (in.kolmogorov; input {NU:g}), combined s.e. {100 * se_eff:.2g}%")
     v.check_abs(case, D_se / D, 0.03, what="relative standard error of D (validation: below 3 %)")
-    v.check(case, D, D_dx, 300 * D_se / D, fmt=".5g",
-            what=f"D vs the Einstein relation with this model's drag, kB T/(eta K_dx), K_dx/K_ZH = "
-                 f"{K_dx / drag3d.reference(C):.4f} (a/dx = {1 / DX:.2f}), limit 3 standard errors")
-    se = math.hypot(D_se, D_T_se)
-    v.check(case, D, D_T, 300 * se / D, fmt=".5g",
-            what=f"D vs the Einstein relation with the drag in the thermal fluid, kB T/(eta K_T) (+- "
-                 f"{100 * D_T_se / D_T:.2g}%), K_T/K_ZH = {KT / (NU * D_T) / drag3d.reference(C):.4f}, "
-                 "limit 3 combined standard errors")
+    for D_ref, D_ref_se, what in ((D_dx, D_dx_se, "this model's drag at T = 0 with the same settings, "
+                                                  "kB T/(eta K_dx)"),
+                                  (D_T, D_T_se, "the drag in the thermal fluid, kB T/(eta K_T)")):
+        v.check(case, D, D_ref, 300 * math.hypot(D_se, D_ref_se) / D, fmt=".5g",
+                what=f"D vs the Einstein relation with {what} (+- {100 * D_ref_se / D_ref:.2g}%), K/K_ZH = "
+                     f"{KT / (NU * D_ref) / drag3d.reference(C):.4f} (a/dx = {1 / DX:.2f}), "
+                     "limit 3 combined standard errors")
     print(f"{case}: D per run " + ", ".join(f"{seed}: {d:.5g}" for seed, d in zip(seeds, res["D_runs"])) +
           f"; standard error of D from the blocks {100 * res['D_se_blocks'] / D:.2g}%, from the runs' scatter "
           f"{100 * res['D_se_runs'] / D:.2g}% (the checks use the larger) (information)", flush=True)
     Dr, Dr_se = res["Dr"]
     print(f"{case}: kurtosis of V {res['kurt']:.3f} (Gaussian 3); D_r {Dr:.5g} +- {Dr_se:.2g}, unbounded "
-          f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information); drag run steady: K_dx {K_dx:.5g}, "
-          f"quarter before {K_before:.5g}", flush=True)
+          f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information)", flush=True)
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "brownian3d.dat"), "w") as f:
         f.write(f"# L {L:g} C {C:.5f} dx {DX:.6g} nu {NU:g} kT {KT:g}; runs {len(seeds)} x {tend:g} time units, "
@@ -313,7 +308,7 @@ def report(work, v, runs, seeds, tend):
             f.write(f"{key} {res[key][0]:.6g} {res[key][1]:.3g} {refval:.6g}\n")
         f.write(f"D_ZH_nu_eff {D_eff:.6g} {D_eff * nu_se / nu_eff:.3g} {D_eff:.6g}\nnu_eff {nu_eff:.6g} "
                 f"{nu_se:.3g} {NU:g}\n")
-        f.write(f"D_einstein_Kdx {D_dx:.6g} 0 {D_dx:.6g}\nD_einstein_KT {D_T:.6g} {D_T_se:.3g} {D_T:.6g}\n"
+        f.write(f"D_einstein_Kdx {D_dx:.6g} {D_dx_se:.3g} {D_dx:.6g}\nD_einstein_KT {D_T:.6g} {D_T_se:.3g} {D_T:.6g}\n"
                 f"kurtosis {res['kurt']:.4f} 0 3\n")
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
     lags = res["lags"]
