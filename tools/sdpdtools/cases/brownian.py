@@ -77,7 +77,8 @@ def einstein(work, dx, thermal=False):
     thermal scheme and K_dx / K(C) the discretisation. T = 0 by default (mean
     velocity 0.01); thermal: at kB T = 1 (mean velocity 0.36, Re 0.05), 100 time
     units in 40 blocks, K from the exact mean drag g (M_fluid + M_disk) and the
-    block-mean velocity; returns (D, standard error) then."""
+    block-mean velocity; returns (D, standard error) then. A finished run in
+    work is reused."""
     from . import drag2d
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.drag")
@@ -87,7 +88,7 @@ def einstein(work, dx, thermal=False):
     g = 6.0 if thermal else 0.18
     extra = dict(T=KT, tend=100.0, nblk=40) if thermal else dict(tend=1.5)
     run(drag2d.SCRIPT, work, dict(data=data, L=L, dx=dx, g=g, eta=NU, c=sound_speed(dx), beta_max=BETA_MAX,
-                                  **extra))
+                                  **extra), reuse=True)
     if thermal:                             # the first 10 time units settle the flow
         return thermal_drag_diffusion(work, g, cell_mass(data, dx, 2, math.pi), settle=4)
     V, F_disk = read_rows(os.path.join(work, "drag.dat"))[-1][1:3]
