@@ -54,11 +54,13 @@ def simulate(work, L=30.0, dx=0.2, nu=20.0, c=100.0, V0=1.0, tend=1.5, nprocs=2,
     return rows[:, 0], rows[:, 1] - p0 / cell_mass(data, dx, dim, mass), p0
 
 
-def lattice_sum(t, p0, L, nu, kmax=200, dim=2, sound=None):
+def lattice_sum(t, p0, L, nu, kmax=200, dim=2, sound=None, spread=0.0):
     """u(t) of a diffusing impulse p0 at its origin in a periodic box (rho = 1):
     the transverse part of each Fourier mode but the mean decays at nu k^2.
     sound = (c, Gamma) adds the longitudinal part, damped sound waves
-    cos(c k t) exp(-Gamma k^2 t), Gamma = ((2 - 2/dim) nu + zeta/rho)/2."""
+    cos(c k t) exp(-Gamma k^2 t), Gamma = ((2 - 2/dim) nu + zeta/rho)/2.
+    spread (a length squared) weights every mode by exp(-spread k^2): an
+    impulse given and sampled over a finite body instead of a point."""
     n = 2 * np.pi * np.arange(-kmax, kmax + 1) / L
     k = np.meshgrid(*([n] * dim), indexing="ij")
     k2 = sum(ki * ki for ki in k)
@@ -71,7 +73,7 @@ def lattice_sum(t, p0, L, nu, kmax=200, dim=2, sound=None):
         if sound:
             c, gamma = sound
             modes += along * np.cos(c * np.sqrt(k2) * tt) * np.exp(-gamma * k2 * tt)
-        out.append(p0 / L ** dim * np.sum(modes))
+        out.append(p0 / L ** dim * np.sum(modes * np.exp(-spread * k2)))
     return np.array(out)
 
 

@@ -23,17 +23,33 @@ the time step is at the viscous limit), V0 = 0.05 (Re 0.05, Ma 0.01). The fit
 window is t = 6 ... 14 a^2/nu (two acoustic periods), where the transverse
 lattice sum is 0.92 ... 0.71 of the unbounded tail and itself has the exponent
 -1.80. 2390 steps, 43 min on 1 rank.
+The sphere's own response: set moving at V0 in fluid at rest, the sphere
+(mass M = m_f, the fluid it displaces) carries the impulse p0 = M V0. In
+unbounded incompressible flow Stokes' unsteady drag on it is, in Laplace space,
+6 pi eta a (1 + a sqrt(s/nu) + a^2 s/(9 nu)) V(s) (the Basset memory force and,
+as the last term, the added mass m_f/2), hence
+V(s) = p0 / ((M + m_f/2) s + 6 pi eta a (1 + a sqrt(s/nu))). Its inverse
+(sphere_response, numerically by Talbot's contour) tends to the point-impulse
+tail above as 1 - a^2/(2 nu t) + O(t^-2): the sphere reaches that tail only
+slowly, 8 % below it at t = 6 and 3.6 % at t = 14.
+In the box this first correction is put on every Fourier mode of the lattice
+sum as the form factor exp(-a^2 k^2/3) (spread): a finite body takes up and
+gives off the impulse over its size (a Faxen-type k^2 term). For the diffusive
+modes it is the point impulse started a^2/(3 nu) earlier, whose unbounded tail
+has exactly the sphere's 1 - a^2/(2 nu t); over the window it is within 0.4 % of
+the sphere's exact response (printed). No free parameter: a^2/3 is fixed by
+the t^-5/2 term of V(s).
 Checks: the exponent of the measured tail with the box's share removed,
-u(t) - [full theory - unbounded tail](t), fitted over the window, within 10 %
-of -3/2 (validation.md); the time integral of u over the window within 5 % of
-the full theory's; printed: the exponent of u itself beside the theory's, and
-t (1 - u/theory), constant if u misses the leading-order tail by the next
-order (a^2/(nu t) relative).
-Measured (session 15): exponent -1.441 (3.9 %); integral 0.949 of the theory's
-(5.07 %, just beyond the limit): u = theory (1 - b a^2/(nu t)) with b = 0.43 ...
-0.48 from t = 4 to 11, the sphere's approach to the point-impulse tail, which
-at t = 6 ... 14 still costs 3 ... 8 %. The sound term removes the +-15 %
-modulation.
+u(t) - [point-impulse theory - unbounded tail](t), fitted over the window,
+within 10 % of -3/2 (validation.md; the sphere's exact unbounded response has
+-1.444 there, its local exponent reaching -3/2 only as t grows); the time
+integral of u over the window within 5 % of the periodic theory's with the
+form factor; printed: the integral against the point-impulse theory.
+Measured (session 15 run): exponent -1.441 (3.9 %); integral 0.949 of the
+point-impulse theory's (5.07 %, the FAIL of sessions 15-20) and 1.0155 with the
+form factor (session 21, the same run). The shortfall against the point
+impulse was the sphere's size: t (1 - u/theory) was 0.43 ... 0.45 at t = 4 and 8,
+against 1/2 for the sphere. The sound term removes the +-15 % modulation.
 """
 import math
 import os
@@ -49,14 +65,40 @@ NU, C_SOUND, V0 = 1.0, 5.0, 0.05
 SOUND_DAMPING = 0.5 * (4.0 / 3.0 + 5.0 / 3.0) * NU     # Gamma, form B's bulk viscosity
 L, PER_SIDE, TEND = 20.0, 84, 15.0
 FIT = (6.0, 14.0)       # two acoustic periods L/c
+SPREAD = 1.0 / 3.0      # a^2/3: the sphere's form factor exp(-a^2 k^2/3) on every mode
 
 
 def unbounded(t, p0, nu=NU):
     return (2.0 / 3.0) * p0 / (4.0 * math.pi * nu * t) ** 1.5
 
 
-def theory(t, p0, box):
-    return lattice_sum(t, p0, box, NU, kmax=int(box), dim=3, sound=(C_SOUND, SOUND_DAMPING))
+def laplace_inverse(transform, t, terms=24):
+    """f(t) from its Laplace transform (vectorised in s) by the fixed Talbot
+    contour of Abate and Valko (2004), ~1e-10 relative in double precision"""
+    theta = np.arange(1, terms) * np.pi / terms
+    cot = 1.0 / np.tan(theta)
+    sigma = theta + (theta * cot - 1.0) * cot
+    out = []
+    for tt in np.atleast_1d(t):
+        r = 2.0 * terms / (5.0 * tt)
+        s = r * theta * (cot + 1j)
+        total = 0.5 * transform(np.array([r + 0j]))[0].real * math.exp(r * tt)
+        total += np.sum((np.exp(tt * s) * transform(s) * (1.0 + 1j * sigma)).real)
+        out.append(total * r / terms)
+    return np.array(out)
+
+
+def sphere_response(t, nu=NU):
+    """V(t)/V0 of the neutrally buoyant sphere (a = 1, rho = 1) started at V0 in
+    unbounded incompressible fluid: unsteady Stokes drag with added mass
+    (V(t) itself: V - V_cm = V in unbounded flow)"""
+    mass = 4.0 * math.pi / 3.0
+    return laplace_inverse(lambda s: mass / (1.5 * mass * s + 6.0 * math.pi * nu * (1.0 + np.sqrt(s / nu))), t)
+
+
+def theory(t, p0, box, spread=SPREAD):
+    """The periodic box's linear response with sound; spread=0: a point impulse"""
+    return lattice_sum(t, p0, box, NU, kmax=int(box), dim=3, sound=(C_SOUND, SOUND_DAMPING), spread=spread)
 
 
 def run_case(work, L, per_side, tend, nprocs=2):
@@ -64,18 +106,23 @@ def run_case(work, L, per_side, tend, nprocs=2):
     return t, u / V0, p0 / V0          # per unit V0: linear response
 
 
+def window_ratio(t, u, expected, lo, hi):
+    keep = (t >= lo) & (t <= hi)
+    return float(np.trapz(u[keep], t[keep]) / np.trapz(expected[keep], t[keep]))
+
+
 def quick(work, v):
-    """L = 9 (a/dx 4.2) up to t = 5.4 (~1.5 min on 2 ranks): the integral of u
-    over one acoustic period (t = 3.6 ... 5.4) against the periodic theory
-    with sound, 15 % (a regression check of the 3D set-up: before t ~ 3 the sphere's
-    start-up keeps u below the point-impulse theory; measured 0.862)."""
+    """L = 9 (a/dx 4.2) up to t = 5.4 (~2 min on 2 ranks): the integral of u
+    over one acoustic period (t = 3.6 ... 5.4) against the periodic theory, 10 %
+    (a regression check of the 3D set-up; measured 1.050, and 0.862 against the
+    point-impulse theory: this early the sphere's size matters most)."""
     box = 9.0
     t, u, p0 = run_case(os.path.join(work, "quick"), box, 38, 5.4)
     lo, hi = 3.6, 5.4
-    keep = (t >= lo) & (t <= hi)
-    ratio = np.trapz(u[keep], t[keep]) / np.trapz(theory(t[keep], p0, box), t[keep])
-    v.check(NAME + "-quick", float(ratio), 1.0, 15.0,
-            what=f"integral of u(t) over t = {lo} ... {hi} / periodic-box theory with sound (L = {box:g})")
+    late = t >= lo
+    v.check(NAME + "-quick", window_ratio(t[late], u[late], theory(t[late], p0, box), lo, hi), 1.0, 10.0,
+            what=f"integral of u(t) over t = {lo} ... {hi} / periodic-box theory with sound, sphere form factor "
+                 f"(L = {box:g})")
 
 
 def full(work, v):
@@ -84,43 +131,44 @@ def full(work, v):
     import matplotlib.pyplot as plt
     t, u, p0 = run_case(os.path.join(work, "full"), L, PER_SIDE, TEND)
     late = t > 0.5
-    S, S_T = np.zeros_like(t), np.zeros_like(t)
-    S[late] = theory(t[late], p0, L)
+    R, S, S_T, V = (np.zeros_like(t) for _ in range(4))
+    R[late] = theory(t[late], p0, L)
+    S[late] = theory(t[late], p0, L, spread=0.0)
     S_T[late] = lattice_sum(t[late], p0, L, NU, kmax=int(L), dim=3)
+    V[late] = sphere_response(t[late])
     U = np.where(late, unbounded(np.maximum(t, 1e-9), p0), 0.0)
     corrected = u - (S - U)
-    keep = (t >= FIT[0]) & (t <= FIT[1])
     v.check(NAME, fit_exponent(t, corrected, *FIT), -1.5, 10.0,
-            what=f"exponent of u(t) - [periodic theory with sound - unbounded tail](t) ~ t^p fitted over t = "
-                 f"{FIT[0]:g} ... {FIT[1]:g} (3D tail -3/2)")
+            what=f"exponent of u(t) - [point-impulse periodic theory with sound - unbounded tail](t) ~ t^p fitted "
+                 f"over t = {FIT[0]:g} ... {FIT[1]:g} (3D tail -3/2)")
     print(f"{NAME}: exponent of u(t) itself {fit_exponent(t, u, *FIT):.3f}, of the periodic theory "
-          f"{fit_exponent(t, S, *FIT):.3f} (without sound {fit_exponent(t, S_T, *FIT):.3f}) over the same "
-          f"window (information)", flush=True)
-    ratio = np.trapz(u[keep], t[keep]) / np.trapz(S[keep], t[keep])
-    v.check(NAME, float(ratio), 1.0, 5.0,
-            what=f"integral of u(t) over t = {FIT[0]:g} ... {FIT[1]:g} / the periodic theory's (with sound)")
-    deficit = []
-    for centre in (4.0, 8.0, 12.0):
-        bin_ = (t > centre - 0.5) & (t < centre + 0.5)
-        deficit.append(centre * (1 - np.trapz(u[bin_], t[bin_]) / np.trapz(S[bin_], t[bin_])))
-    print(f"{NAME}: t (1 - u/theory) over unit bins at t = 4, 8, 12: "
-          + ", ".join(f"{b:.3f}" for b in deficit)
-          + " (constant: u approaches the leading-order tail as 1 - b a^2/(nu t), the next order t^-5/2; "
-            "information)", flush=True)
+          f"{fit_exponent(t, R, *FIT):.3f} (point impulse {fit_exponent(t, S, *FIT):.3f}, without sound "
+          f"{fit_exponent(t, S_T, *FIT):.3f}), of the sphere's unbounded response {fit_exponent(t, V, *FIT):.3f} "
+          "over the same window (information)", flush=True)
+    v.check(NAME, window_ratio(t, u, R, *FIT), 1.0, 5.0,
+            what=f"integral of u(t) over t = {FIT[0]:g} ... {FIT[1]:g} / the periodic theory's (with sound and "
+                 f"the sphere's form factor exp(-a^2 k^2/3))")
+    keep = (t >= FIT[0]) & (t <= FIT[1])
+    shifted = unbounded(t[keep] + SPREAD / NU, p0)
+    print(f"{NAME}: integral over the window / the point-impulse theory's {window_ratio(t, u, S, *FIT):.4f}; "
+          "the form factor in unbounded flow, the point tail at t + a^2/(3 nu), against the sphere's exact "
+          f"response there: at most {100 * np.max(np.abs(shifted / V[keep] - 1)):.2f} % apart (information)",
+          flush=True)
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "impulse3d.dat"), "w") as f:
         f.write(f"# L {L:g} a/dx {PER_SIDE / L:g} nu {NU:g} c {C_SOUND:g}; per unit V0\n"
                 "# time  u = V - V_cm (simulation)  (2/3) p0/(rho (4 pi nu t)^1.5)  periodic theory with sound"
-                "  without\n")
+                "  without  sphere, unbounded  periodic theory with sound and form factor\n")
         for k in range(0, len(t), 5):
             if late[k]:
-                f.write(f"{t[k]:.5g} {u[k]:.6g} {U[k]:.6g} {S[k]:.6g} {S_T[k]:.6g}\n")
+                f.write(f"{t[k]:.5g} {u[k]:.6g} {U[k]:.6g} {S[k]:.6g} {S_T[k]:.6g} {V[k]:.6g} {R[k]:.6g}\n")
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     pos = late & (u > 0)
-    ax.loglog(t[pos], u[pos], "b-", lw=1, label=f"SDPD sphere, a/dx = {PER_SIDE / L:g}, L = {L:g}")
+    ax.loglog(t[pos], u[pos], "b-", lw=1.2, zorder=5, label=f"SDPD sphere, a/dx = {PER_SIDE / L:g}, L = {L:g}")
     ax.loglog(t[late], U[late], "k:", label="(2/3) p0/(rho (4 pi nu t)^1.5), unbounded")
-    ax.loglog(t[late], S[late], "k-", label="periodic box, diffusion and sound")
-    ax.loglog(t[late], S_T[late], "k--", lw=0.8, label="periodic box, diffusion only")
+    ax.loglog(t[late], V[late], "g-.", lw=0.8, label="sphere, unbounded (unsteady Stokes)")
+    ax.loglog(t[late], S[late], "k--", lw=0.8, label="periodic box, point impulse, diffusion and sound")
+    ax.loglog(t[late], R[late], "k-", label="periodic box, sphere form factor")
     pos = late & (corrected > 0)
     ax.loglog(t[pos], corrected[pos], "r-", lw=0.8, label="u - (periodic - unbounded)")
     ax.axvspan(*FIT, color="0.9", label="fit window")
