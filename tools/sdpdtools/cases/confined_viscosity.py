@@ -20,6 +20,9 @@ stress over 5 blocks of its window; it understates a point's error, since runs
 from different starts scatter by several times that (measured 4-12 times at
 phi = 0.295). A point's eta_r is the mean of its starts, its error the larger
 of the standard error from their scatter and from their block errors.
+Printed as well: eta_r with the shear rate fitted over the whole channel; at
+9.8 % the starts scatter about half as much with it (where the few disks sit
+changes the central part of the profile more than its mean slope).
 
 Checks: splitting and explicit sub-stepping (of the lubrication, 4096 per fluid
 step) from the same (first) start agree within two combined block errors at
@@ -40,7 +43,7 @@ import numpy as np
 
 from ..lammps import TOP, run
 from ..report import results_dir, save_png
-from ..shear import mean_and_error, read_chunks, read_stress, viscosity
+from ..shear import mean_and_error, read_chunks, read_stress, shear_rate, viscosity
 
 NAME = "confined_viscosity"
 SUMMARY = "M2: confined suspension viscosity, splitting vs explicit, stable at 68.7 %"
@@ -90,7 +93,8 @@ def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1,
     loop = [l for l in log.splitlines() if l.startswith("Loop time")]
     return dict(phi=count * math.pi / (lx * LY), count=count, mode=mode, nsub=nsub, start=start,
                 data=os.path.basename(data), eta_r=visc["eta_r"], se=visc["eta_r_se"],
-                slope=visc["shear_rate"], sweeps=float(rows[rows[:, 1] >= skip, 3].mean()),
+                slope=visc["shear_rate"], slope_channel=shear_rate(prof[:, 0], prof[:, 2], LY, fraction=1.0)[0],
+                sweeps=float(rows[rows[:, 1] >= skip, 3].mean()),
                 min_gap=float(rows[:, 4].min()), steps=int(rows[-1, 0]),
                 wall=float(loop[-1].split()[3]) if loop else float("nan"), y=prof[:, 0], vx=prof[:, 2])
 
@@ -102,8 +106,10 @@ def point(runs):
     more); both are returned as well."""
     mean, se_scatter = mean_and_error([r["eta_r"] for r in runs])
     se_blocks = math.sqrt(sum(r["se"] ** 2 for r in runs)) / len(runs)
+    channel, se_channel = mean_and_error([r["eta_r"] * r["slope"] / r["slope_channel"] for r in runs])
     return dict(phi=runs[0]["phi"], eta_r=mean, se=max(se_scatter, se_blocks),
-                se_scatter=se_scatter, se_blocks=se_blocks, starts=len(runs))
+                se_scatter=se_scatter, se_blocks=se_blocks, starts=len(runs),
+                eta_r_channel=channel, se_channel=se_channel)
 
 
 def report(v, case, r):
@@ -135,7 +141,8 @@ def report_point(v, case, pt):
     print(f"{case} phi = {pt['phi']:.3f} splitting, {pt['starts']} starts: eta_r = {pt['eta_r']:.4g} "
           f"+- {pt['se']:.2g} (standard error from the starts' scatter {pt['se_scatter']:.2g}, "
           f"from their blocks {pt['se_blocks']:.2g}), Krieger-Dougherty "
-          f"{krieger_dougherty(pt['phi']):.4g} (information)", flush=True)
+          f"{krieger_dougherty(pt['phi']):.4g}; with the shear rate fitted over the whole channel "
+          f"{pt['eta_r_channel']:.4g} +- {pt['se_channel']:.2g} (scatter) (information)", flush=True)
 
 
 def full(work, v):
@@ -176,10 +183,12 @@ def full(work, v):
                     f"{r['se']:.3g} {r['slope']:.5g} {r['sweeps']:.4g} {r['min_gap']:.4g} {r['steps']} "
                     f"{r['wall']:.0f} {krieger_dougherty(r['phi']):.5g} {r['data']}\n")
     with open(os.path.join(out_dir, "viscosity_points.dat"), "w") as f:
-        f.write(f"# splitting, mean of {STARTS} starts per phi: phi eta_r se se_scatter se_blocks KD\n")
+        f.write(f"# splitting, mean of {STARTS} starts per phi: phi eta_r se se_scatter se_blocks KD"
+                "  eta_r_channel se_channel (shear rate over the whole channel, scatter error)\n")
         for pt in points.values():
             f.write(f"{pt['phi']:.4f} {pt['eta_r']:.5g} {pt['se']:.3g} {pt['se_scatter']:.3g} "
-                    f"{pt['se_blocks']:.3g} {krieger_dougherty(pt['phi']):.5g}\n")
+                    f"{pt['se_blocks']:.3g} {krieger_dougherty(pt['phi']):.5g} {pt['eta_r_channel']:.5g} "
+                    f"{pt['se_channel']:.3g}\n")
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4.2))
     ph = np.linspace(0, 0.72, 100)
     ax.semilogy(ph, krieger_dougherty(ph), "k-", label="Krieger-Dougherty, phimax = pi/4")
