@@ -38,7 +38,7 @@ gives off the impulse over its size (a Faxen-type k^2 term). For the diffusive
 modes it is the point impulse started a^2/(3 nu) earlier, whose unbounded tail
 has exactly the sphere's 1 - a^2/(2 nu t); over the window it is within 0.4 % of
 the sphere's exact response (printed). No free parameter: a^2/3 is fixed by
-the t^-5/2 term of V(s).
+the t^-5/2 term of V(s) (the disk of impulse2d has a^2/2).
 Checks: the exponent of the measured tail with the box's share removed,
 u(t) - [point-impulse theory - unbounded tail](t), fitted over the window,
 within 10 % of -3/2 (validation.md; the sphere's exact unbounded response has
@@ -57,7 +57,7 @@ import os
 import numpy as np
 
 from ..report import results_dir, save_png
-from .impulse2d import fit_exponent, lattice_sum, simulate
+from .impulse2d import fit_exponent, laplace_inverse, lattice_sum, simulate, window_ratio
 
 NAME = "impulse3d"
 SUMMARY = "B2 (3D): impulsively started sphere, velocity tail ~ t^-3/2 (10 %) and the periodic-box theory"
@@ -70,22 +70,6 @@ SPREAD = 1.0 / 3.0      # a^2/3: the sphere's form factor exp(-a^2 k^2/3) on eve
 
 def unbounded(t, p0, nu=NU):
     return (2.0 / 3.0) * p0 / (4.0 * math.pi * nu * t) ** 1.5
-
-
-def laplace_inverse(transform, t, terms=24):
-    """f(t) from its Laplace transform (vectorised in s) by the fixed Talbot
-    contour of Abate and Valko (2004), ~1e-10 relative in double precision"""
-    theta = np.arange(1, terms) * np.pi / terms
-    cot = 1.0 / np.tan(theta)
-    sigma = theta + (theta * cot - 1.0) * cot
-    out = []
-    for tt in np.atleast_1d(t):
-        r = 2.0 * terms / (5.0 * tt)
-        s = r * theta * (cot + 1j)
-        total = 0.5 * transform(np.array([r + 0j]))[0].real * math.exp(r * tt)
-        total += np.sum((np.exp(tt * s) * transform(s) * (1.0 + 1j * sigma)).real)
-        out.append(total * r / terms)
-    return np.array(out)
 
 
 def sphere_response(t, nu=NU):
@@ -104,11 +88,6 @@ def theory(t, p0, box, spread=SPREAD):
 def run_case(work, L, per_side, tend, nprocs=2):
     t, u, p0 = simulate(work, L=L, dx=L / per_side, nu=NU, c=C_SOUND, V0=V0, tend=tend, nprocs=nprocs, dim=3)
     return t, u / V0, p0 / V0          # per unit V0: linear response
-
-
-def window_ratio(t, u, expected, lo, hi):
-    keep = (t >= lo) & (t <= hi)
-    return float(np.trapz(u[keep], t[keep]) / np.trapz(expected[keep], t[keep]))
 
 
 def quick(work, v):
