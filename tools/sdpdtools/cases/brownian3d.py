@@ -200,7 +200,7 @@ def held_sphere_einstein(work, T, blocks):
     (in.drag3d, flow driven by a body force g on the fluid; K = g M_total/<V>
     exactly, as the mean force balances g M_fluid), at temperature T: kB T = 1
     (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
-    same model without noise; ~7 min for 8), blocks time units, reused when
+    same model without noise; ~13 min for 8), blocks time units, reused when
     finished"""
     L_box, dx, data = drag3d.setup(work, C, PER_SIDE, "bcc")
     assert abs(L_box - L) < 1e-12 and abs(dx - DX) < 1e-9 * DX, "drag3d's cell differs from this case's"
@@ -255,7 +255,7 @@ def run_dir(work, seed):
 
 
 def full(work, v, seeds=SEEDS, tend=TEND):
-    """One run per seed (~2 h each on one core), a T = 0 drag run (~6 min), the
+    """One run per seed (~2 h each on one core), a T = 0 drag run (~13 min), the
     thermal drag run (~30 min) and the fluid's viscosity (~25 min);
     PASS/FAIL as the module's doc says; results/ gets summary, brownian3d.dat
     and a plot. The seeds run one after the other here; to use one core each,
