@@ -162,7 +162,7 @@ def full(work, v):
     v.check(NAME, window_ratio(t, u, ref, *FIT), 1.0, 5.0,
             what=f"integral of u(t) over t = {FIT[0]} ... {FIT[1]} / the periodic-box lattice sum's with the "
                  "disk's form factor exp(-a^2 k^2/2)")
-    sampled = (t > 0.02) & (np.arange(len(t)) % 5 == 0)        # the exact response costs ~0.1 s a point
+    sampled = (t > 0) & (np.arange(len(t)) % 5 == 0)        # the exact response costs ~0.1 s a point
     exact = np.full_like(t, np.nan)
     exact[sampled] = p0 * disk_response(t[sampled], nu) / math.pi
     window = sampled & (t >= FIT[0]) & (t <= FIT[1])
