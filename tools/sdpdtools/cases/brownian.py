@@ -33,7 +33,7 @@ import subprocess
 
 import numpy as np
 
-from ..lammps import TOP, cell_mass, data_atoms, finished, run, read_rows
+from ..lammps import TOP, cell_mass, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from ..shear import block_means, mean_and_error
 
@@ -96,7 +96,7 @@ def einstein(work, dx, thermal=False):
 
 
 def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid"):
-    """Run (or reuse the finished run in work with the same tend) and read it."""
+    """Run (or reuse the finished run in work with the same settings) and read it."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.disk")
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(L), str(L), "--dx", str(dx),
@@ -104,22 +104,9 @@ def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid"):
                    check=True, capture_output=True)
     atoms = data_atoms(data)
     tracer = next(int(w[0]) for w in atoms if w[2] == "2")
-    if not finished_run(work, tend):
-        run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed,
-                             extrapolate=extrapolate),
-            nprocs=nprocs)
+    run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed,
+                           extrapolate=extrapolate), nprocs=nprocs, reuse=True)
     return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, dx, 2, math.pi))
-
-
-def finished_run(work, tend):
-    """work holds a completed run that reached time tend"""
-    log, traj = os.path.join(work, "log.lammps"), os.path.join(work, "trajectory.dat")
-    if not (finished(log) and os.path.exists(traj)):
-        return False
-    with open(traj, "rb") as f:
-        f.seek(max(0, os.path.getsize(traj) - 4096))    # a 3D line is ~450 bytes
-        last = f.read().decode().strip().splitlines()[-1].split()
-    return abs(float(last[0]) - tend) < 0.01 * tend
 
 
 def trajectory(path, total_mass):
@@ -249,9 +236,8 @@ def quick(work, v):
 
 
 def run_dir(work, dx, seed):
-    """The folder of one full run; the first seed's has no seed in its name
-    (as before there were more seeds), so that its finished runs are reused."""
-    return os.path.join(work, f"dx{dx:g}" if seed == RUNS[0][2][0] else f"dx{dx:g}_seed{seed}")
+    """The folder of one full run"""
+    return os.path.join(work, f"dx{dx:g}_seed{seed}")
 
 
 def full(work, v, runs=RUNS):

@@ -69,7 +69,7 @@ from ..lammps import TOP, cell_mass, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
 from ..shear import block_means, mean_and_error
-from .brownian import (BLOCKS, FIT, SCRIPT, block_slopes, finished_run, plot_velocity_pdf, pool, sound_speed,
+from .brownian import (BLOCKS, FIT, SCRIPT, block_slopes, plot_velocity_pdf, pool, sound_speed,
                        thermal_drag_diffusion)
 
 NAME = "brownian3d"
@@ -108,7 +108,7 @@ def tracers(atoms, centre):
 
 
 def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=DT_FACTOR):
-    """Run (or reuse the finished run in work with the same tend) and read it."""
+    """Run (or reuse the finished run in work with the same settings) and read it."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.sphere")
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "3", "--box", repr(L), repr(L), repr(L),
@@ -117,10 +117,9 @@ def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=D
                    check=True, capture_output=True)
     atoms = data_atoms(data)
     t1, t2, t3 = tracers(atoms, np.full(3, L / 2))
-    if not finished_run(work, tend):
-        run(SCRIPT, work, dict(data=data, dim=3, L=L, dx=DX, nu=NU, T=KT, tracer=t1, tracer2=t2, tracer3=t3,
-                             tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor),
-            nprocs=nprocs)
+    run(SCRIPT, work, dict(data=data, dim=3, L=L, dx=DX, nu=NU, T=KT, tracer=t1, tracer2=t2, tracer3=t3,
+                           tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor),
+        nprocs=nprocs, reuse=True)
     return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, DX, 3, SPHERE))
 
 
