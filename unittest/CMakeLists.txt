@@ -215,6 +215,11 @@ add_test(NAME tools:stokes2d
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stokes2d.py ${SDPD_DIR}/tools)
 set_tests_properties(tools:stokes2d PROPERTIES PASS_REGULAR_EXPRESSION "stokes2d: OK")
 
+# ---- the unsteady Stokes responses of a disk and a sphere (validation case B2: impulse2d, impulse3d)
+add_test(NAME tools:unsteady_stokes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_unsteady_stokes.py ${SDPD_DIR}/tools)
+set_tests_properties(tools:unsteady_stokes PROPERTIES PASS_REGULAR_EXPRESSION "unsteady_stokes: OK")
+
 # ---- sdpdtools.lammps.run reuses a finished run of the same input and variables
 add_test(NAME tools:run_reuse
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run_reuse.py ${SDPD_DIR}/tools
