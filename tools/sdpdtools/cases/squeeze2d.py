@@ -116,6 +116,13 @@ def worst_ratio(gaps, values, lo, hi, points=12, reference=None):
     return worst, where
 
 
+def with_cutoff(gaps, total, sc, sc_new):
+    """The corrected force the same run would have given with s_c = sc_new: the
+    motion is prescribed, so only the added correction changes (exact: below
+    both cut-offs the two corrections differ by a constant)."""
+    return np.array([t + correction(g, sc_new) - correction(g, sc) for g, t in zip(gaps, total)])
+
+
 def resolved_down_to(gaps, values, start=1.2, limit=0.05):
     """The smallest gap reached from start downwards with values within limit of exact."""
     last = start
@@ -157,6 +164,14 @@ def full(work, v):
         err, where = worst_ratio(gaps, total, top, sc)
         print(f"{NAME} dx={dx:g}: between r_c/4 and s_c the corrected force is {100 * err:+.1f} % off at "
               f"s = {where:.3g} (information: SPH alone is already below the exact force at s_c)", flush=True)
+        alternatives = []
+        for fraction in (0.4, 0.5, 0.55, 0.6, 0.75):
+            other = with_cutoff(gaps, total, sc, fraction * 2 * sc)
+            low, _ = worst_ratio(gaps, other, LOWEST, top)
+            high, _ = worst_ratio(gaps, other, top, max(top, fraction * 2 * sc))
+            alternatives.append(f"{fraction:g} r_c: {100 * low:+.1f} % / {100 * high:+.1f} %")
+        print(f"{NAME} dx={dx:g}: the same run with other s_c, worst corrected force over {LOWEST:g} ... r_c/4 / "
+              f"over r_c/4 ... s_c: " + ", ".join(alternatives) + " (information)", flush=True)
         print(f"{NAME} dx={dx:g}: SPH alone within 5 % of the exact force from s = 1.2 a down to "
               f"s = {resolved_down_to(gaps, sph):.3g} a (r_c = {2 * sc:g}; information)", flush=True)
     table = [1.4, 1.0, 0.7, 0.5, 0.45, 0.3, 0.225, 0.2, 0.1, 0.05, 0.02, 0.015]
