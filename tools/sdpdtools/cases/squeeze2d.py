@@ -116,13 +116,6 @@ def worst_ratio(gaps, values, lo, hi, points=12, reference=None):
     return worst, where
 
 
-def with_cutoff(gaps, total, sc, sc_new):
-    """The corrected force the same run would have given with s_c = sc_new: the
-    motion is prescribed, so only the added correction changes (exact: below
-    both cut-offs the two corrections differ by a constant)."""
-    return np.array([t + correction(g, sc_new) - correction(g, sc) for g, t in zip(gaps, total)])
-
-
 def resolved_down_to(gaps, values, start=1.2, limit=0.05):
     """The smallest gap reached from start downwards with values within limit of exact."""
     last = start
@@ -164,9 +157,10 @@ def full(work, v):
         err, where = worst_ratio(gaps, total, top, sc)
         print(f"{NAME} dx={dx:g}: between r_c/4 and s_c the corrected force is {100 * err:+.1f} % off at "
               f"s = {where:.3g} (information: SPH alone is already below the exact force at s_c)", flush=True)
+        # the motion is prescribed, so another s_c only changes the correction added to SPH alone
         alternatives = []
         for fraction in (0.4, 0.5, 0.55, 0.6, 0.75):
-            other = with_cutoff(gaps, total, sc, fraction * 2 * sc)
+            other = np.array([x + correction(g, fraction * 2 * sc) for g, x in zip(gaps, sph)])
             low, _ = worst_ratio(gaps, other, LOWEST, top)
             high, _ = worst_ratio(gaps, other, top, max(top, fraction * 2 * sc))
             alternatives.append(f"{fraction:g} r_c: {100 * low:+.1f} % / {100 * high:+.1f} %")
