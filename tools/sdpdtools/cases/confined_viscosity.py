@@ -93,7 +93,8 @@ def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1,
     loop = [l for l in log.splitlines() if l.startswith("Loop time")]
     return dict(phi=count * math.pi / (lx * LY), count=count, mode=mode, nsub=nsub, start=start,
                 data=os.path.basename(data), eta_r=visc["eta_r"], se=visc["eta_r_se"],
-                slope=visc["shear_rate"], slope_channel=shear_rate(prof[:, 0], prof[:, 2], LY, fraction=1.0)[0],
+                slope=visc["shear_rate"],
+                eta_r_channel=visc["sigma"] / (ETA * shear_rate(prof[:, 0], prof[:, 2], LY, fraction=1.0)[0]),
                 sweeps=float(rows[rows[:, 1] >= skip, 3].mean()),
                 min_gap=float(rows[:, 4].min()), steps=int(rows[-1, 0]),
                 wall=float(loop[-1].split()[3]) if loop else float("nan"), y=prof[:, 0], vx=prof[:, 2])
@@ -106,7 +107,7 @@ def point(runs):
     more); both are returned as well."""
     mean, se_scatter = mean_and_error([r["eta_r"] for r in runs])
     se_blocks = math.sqrt(sum(r["se"] ** 2 for r in runs)) / len(runs)
-    channel, se_channel = mean_and_error([r["eta_r"] * r["slope"] / r["slope_channel"] for r in runs])
+    channel, se_channel = mean_and_error([r["eta_r_channel"] for r in runs])
     return dict(phi=runs[0]["phi"], eta_r=mean, se=max(se_scatter, se_blocks),
                 se_scatter=se_scatter, se_blocks=se_blocks, starts=len(runs),
                 eta_r_channel=channel, se_channel=se_channel)
