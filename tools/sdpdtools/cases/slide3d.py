@@ -70,11 +70,14 @@ WIDE_GAPS = (1.0, 0.25)
 SETTLE_GAP = 0.45       # also run with twice the offset: does the force still change at the crossing?
 
 
-def slide_run(work, box, s, offset=OFFSET, nprocs=2):
-    """One pass at gap s in box (a finished run is reused): lambda = F/(6 pi eta
-    a W) across the line of centres when the spheres pass each other, and the
-    force along it then, in the same units."""
-    wd = os.path.join(work, f"{'x'.join(map(str, box))}_s{s:g}" + (f"_offset{offset:g}" if offset != OFFSET else ""))
+def pass_rows(work, box, s, offset=OFFSET, nprocs=2, **settings):
+    """Run one pass at gap s in box (a finished run is reused; settings are
+    further in.slide3d variables, e.g. c, Re, span) and return the columns of
+    slide.dat: offset, gap, force across the line of centres, lambda, force
+    along it."""
+    tag = "".join(f"_{k}{v:g}" for k, v in sorted(settings.items()))
+    wd = os.path.join(work, f"{'x'.join(map(str, box))}_s{s:g}" + (f"_offset{offset:g}" if offset != OFFSET else "")
+                      + tag)
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.slide")
     x0, y0, z0 = 0.5 * box[0] - 1.0 - 0.5 * s, 0.5 * box[1], 0.5 * box[2]
@@ -82,9 +85,16 @@ def slide_run(work, box, s, offset=OFFSET, nprocs=2):
                     "--rc", f"{RC:.10g}", "--radius", "1", "-o", data,
                     "--at", str(x0), str(y0 - 0.5 * offset), str(z0),
                     "--at", str(box[0] - x0), str(y0 + 0.5 * offset), str(z0)], check=True, capture_output=True)
-    run(SCRIPT, wd, dict(data=data, offset=offset), nprocs=nprocs, reuse=True)
+    run(SCRIPT, wd, dict(data=data, offset=offset, **settings), nprocs=nprocs, reuse=True)
     rows = read_fix_ave_time(os.path.join(wd, "slide.dat"))
-    offsets, gaps, force, lam, normal = (rows[:, k] for k in range(1, 6))
+    return tuple(rows[:, k] for k in range(1, 6))
+
+
+def slide_run(work, box, s, offset=OFFSET, nprocs=2):
+    """One pass at gap s in box (a finished run is reused): lambda = F/(6 pi eta
+    a W) across the line of centres when the spheres pass each other, and the
+    force along it then, in the same units."""
+    offsets, gaps, force, lam, normal = pass_rows(work, box, s, offset, nprocs)
     at_crossing = lambda y: float(np.interp(0.0, offsets[::-1], y[::-1]))
     if abs(at_crossing(gaps) - s) > 1e-3 * max(s, 1.0):      # the 5-step means bend it by ~1e-4
         raise RuntimeError(f"{NAME}: the gap at the crossing is {at_crossing(gaps)}, not {s}")
@@ -174,3 +184,55 @@ def full(work, v):
     ax.set_ylabel("F / (6 pi eta a W), across the line of centres")
     ratio_ax.set_ylabel("F / theory")
     save_png(fig, os.path.join(out_dir, "slide3d.png"))
+
+
+# The force along the line of centres (zero at the crossing in Stokes flow):
+# passes through the crossing to the mirror of the start at one gap, with the
+# sound speed and the Reynolds number varied (in.slide3d's c 20, Re 0.1 first)
+NORMAL_GAP = 0.3
+NORMAL_SETTINGS = (dict(), dict(c=40.0), dict(c=80.0), dict(Re=0.05))
+ETA = 10.0              # in.slide3d's
+
+
+def normal_force_profile(work, s, nprocs=2, **settings):
+    """One pass through the crossing (span 2) at gap s in the small box: the
+    force along the line of centres split into its part odd in the offset
+    (Stokes: the squeeze resistance to the approach and recession) and its even
+    part (zero in Stokes flow), fitted near the crossing (|offset| < 0.25):
+    odd ~ O1 offset, even ~ E0 + E2 offset^2, in units of 6 pi eta a W. Also
+    the sliding force lambda at the crossing and the lag tau = E0/(2 W O1) that
+    a force following the squeeze resistance late would have."""
+    offsets, gaps, force, lam, normal = pass_rows(work, BOX, s, nprocs=nprocs, span=2.0, **settings)
+    W = settings.get("Re", 0.1) * ETA / 2.0
+    fn = normal / (6 * math.pi * ETA * W)
+    grid = np.linspace(0.0, 0.25, 26)
+    order = np.argsort(offsets)
+    ahead = np.interp(grid, offsets[order], fn[order])
+    behind = np.interp(-grid, offsets[order], fn[order])
+    odd, even = 0.5 * (ahead - behind), 0.5 * (ahead + behind)
+    O1 = float(np.polyfit(grid, odd, 1)[0])
+    E2, _, E0 = np.polyfit(grid, even, 2)
+    lam0 = float(np.interp(0.0, offsets[order], lam[order]))
+    return dict(W=W, O1=O1, E0=float(E0), E2=float(E2), lam=lam0, tau=float(E0) / (2 * W * O1))
+
+
+def normal_force_study(work, nprocs=2):
+    """normal_force_profile at NORMAL_GAP for every NORMAL_SETTINGS (~8 min each
+    at 2 ranks, the Re 0.05 pass 16), written to results/normal_force.txt"""
+    lines = [f"# slide3d: the force along the line of centres as the spheres pass at s = {NORMAL_GAP} a (box "
+             f"{'x'.join(map(str, BOX))}, in.slide3d -var span 2), in units of 6 pi eta a W;",
+             "# odd part ~ O1 offset (Stokes: the squeeze resistance), even part E0 + E2 offset^2 (zero in Stokes "
+             "flow), fitted over |offset| < 0.25 a;",
+             "# tau = E0/(2 W O1): the lag of a force that follows the squeeze late; lambda: the sliding force at "
+             "the crossing.",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import slide3d; slide3d.normal_force_study('W')\" "
+             "(PYTHONPATH=tools)",
+             "# c     Re     Ma = W/c  O1       E0        E2        tau      tau c/a  tau nu/a^2  lambda"]
+    for settings in NORMAL_SETTINGS:
+        r = normal_force_profile(work, NORMAL_GAP, nprocs, **settings)
+        c, Re = settings.get("c", 20.0), settings.get("Re", 0.1)
+        lines.append(f"{c:<5g} {Re:<6g} {r['W'] / c:<9.4f} {r['O1']:<8.4f} {r['E0']:<+9.4f} {r['E2']:<+9.4f} "
+                     f"{r['tau']:<8.4f} {r['tau'] * c:<8.3f} {r['tau'] * ETA:<11.3f} {r['lam']:.4f}")
+        print(lines[-1], flush=True)
+    with open(os.path.join(results_dir(NAME), "normal_force.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
