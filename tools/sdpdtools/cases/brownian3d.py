@@ -193,20 +193,21 @@ HELD_V, HELD_SETTLE = 1.5, 2
 THERMAL_DRAG_BLOCKS, EINSTEIN_BLOCKS = 14, 8
 
 
-def held_sphere_einstein(work, T, blocks):
+def held_sphere_einstein(work, T, blocks, c=None, dtfactor=DT_FACTOR):
     """kB T/(eta K) and its standard error, K the drag of the sphere held fixed
     in the cell with the Brownian runs' pair settings, cap and time step
     (in.drag3d, flow driven by a body force g on the fluid; K = g M_total/<V>
     exactly, as the mean force balances g M_fluid), at temperature T: kB T = 1
     (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
     same model without noise; ~13 min for 8), blocks time units, reused when
-    finished"""
+    finished. c and dtfactor (default: the runs' 15 v_th and time step) are for
+    sound_speed_study."""
     L_box, dx, data = drag3d.setup(work, C, PER_SIDE, "bcc")
     assert abs(L_box - L) < 1e-12 and abs(dx - DX) < 1e-9 * DX, "drag3d's cell differs from this case's"
     total_mass = cell_mass(data, DX, 3, SPHERE)
     g = HELD_V * NU * drag3d.reference(C) / total_mass
-    run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=sound_speed(DX, dim=3),
-                                  T=T, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=DT_FACTOR,
+    run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=c or sound_speed(DX, dim=3),
+                                  T=T, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=dtfactor,
                                   tend=float(blocks), nblk=blocks), reuse=True)
     return thermal_drag_diffusion(work, g, total_mass, HELD_SETTLE)
 
@@ -327,3 +328,36 @@ def report(work, v, runs, seeds, tend):
     plot_velocity_pdf(axes[2], [("V_x, V_y, V_z", res["v"].ravel() / math.sqrt(ref["v2"]))],
                       "V / sqrt(kB T (1/M - 1/M_total))")
     save_png(fig, os.path.join(out_dir, "brownian3d.png"))
+
+
+# The sound speed and the drag (session 23): c = 15 v_th (the runs') and twice
+# that, at the runs' time step (0.36 of the sound limit at 15 v_th, so 0.72 of
+# it at 30 v_th; the viscous limit over beta_max is unchanged)
+SOUND_FACTORS = (1.0, 2.0)
+
+
+def sound_speed_study(work, factors=SOUND_FACTORS):
+    """K/K_ZH of the held sphere at T = 0 and kB T = 1 for c = factor x 15 v_th
+    (held_sphere_einstein; ~45 min per factor on one core), written to
+    results/sound_speed.txt"""
+    c0 = sound_speed(DX, dim=3)
+    h = 1.33 * DX
+    dt_visc = 0.125 * h * h / NU
+    dt = DT_FACTOR * min(dt_visc, 0.25 * h / c0)
+    K_ZH = drag3d.reference(C)
+    lines = ["# brownian3d: the drag K = F/(eta V) of the sphere held fixed in the cell of the Brownian runs "
+             "(held_sphere_einstein: pb 0, beta_max 3, nu 20, a/dx 5.04),",
+             f"# at the runs' time step {dt:.4g} for every sound speed; K_ZH = {K_ZH:.2f} (Zick & Homsy).",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d; "
+             "brownian3d.sound_speed_study('W')\" (PYTHONPATH=tools)",
+             "# c/v_th  c       kB T  K       +-     K/K_ZH"]
+    for factor in factors:
+        c = factor * c0
+        dtfactor = dt / min(dt_visc, 0.25 * h / c)
+        for T, blocks in ((0.0, EINSTEIN_BLOCKS), (KT, THERMAL_DRAG_BLOCKS)):
+            D, se = held_sphere_einstein(os.path.join(work, f"c{factor:g}_T{T:g}"), T, blocks, c=c, dtfactor=dtfactor)
+            K = KT / (NU * D)
+            lines.append(f"{15 * factor:<7g} {c:<7.1f} {T:<5g} {K:<7.2f} {K * se / D:<6.2f} {K / K_ZH:.3f}")
+            print(lines[-1], flush=True)
+    with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
