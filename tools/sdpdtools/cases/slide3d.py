@@ -190,7 +190,7 @@ def full(work, v):
 # passes through the crossing to the mirror of the start at one gap, with the
 # sound speed and the Reynolds number varied (in.slide3d's c 20, Re 0.1 first)
 NORMAL_GAP = 0.3
-NORMAL_SETTINGS = (dict(), dict(c=40.0), dict(c=80.0), dict(Re=0.05))
+NORMAL_SETTINGS = (dict(), dict(c=40.0), dict(c=80.0))
 ETA = 10.0              # in.slide3d's
 
 

@@ -102,12 +102,12 @@ def cutoff(dx):
     return 4.5 * dx
 
 
-def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10, dx=DX):
+def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10, dx=DX, c=None):
     """One squeeze from s0 to s1 (a finished run of the same input in work is
     reused): the gaps and the force of SPH alone, lambda = F/(6 pi eta a V).
-    s_c of lubricated runs is SC_RUN."""
+    s_c of lubricated runs is SC_RUN; c: another sound speed than in.squeeze3d's."""
     name = f"lub_b{beta_max:g}" if lub else "sph"
-    wd = os.path.join(work, name if dx == DX else f"{name}_dx{dx:g}")
+    wd = os.path.join(work, name + (f"_dx{dx:g}" if dx != DX else "") + (f"_c{c:g}" if c else ""))
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.squeeze")
     cmd = ["/usr/bin/python3", BUILDER, "--dim", "3", "--box", *map(str, box), "--dx", str(dx),
@@ -118,6 +118,8 @@ def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10, dx=DX):
     variables = dict(data=data, lub="yes" if lub else "no", s0=s0, s1=s1, beta_max=beta_max, sc=SC_RUN)
     if dx != DX:                    # the finished runs at DX were keyed without it
         variables["dx"] = dx
+    if c:
+        variables["c"] = c
     run(SCRIPT, wd, variables, nprocs=nprocs, reuse=True)
     rows = read_fix_ave_time(os.path.join(wd, "squeeze.dat"))
     gaps = np.array([r[1] for r in rows])
@@ -284,3 +286,45 @@ def full(work, v):
     ratio_ax.set_ylabel("F / Brenner's")
     ratio_ax.legend(fontsize=8)
     save_png(fig, os.path.join(out_dir, "squeeze3d.png"))
+
+
+# The sound speed (session 23): slide3d found the force along the line of
+# centres lagging the motion by ~2 a/c. SPH alone in the small box at
+# in.squeeze3d's c = 20 (the full case's run) and faster sound; the time step
+# is the viscous limit's up to c = 66.7, so these cost no more steps.
+SOUND_SPEEDS = (40.0, 60.0)
+SOUND_GAPS = (2.0, 1.0, 0.6, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)
+
+
+def sound_speed_study(work, speeds=SOUND_SPEEDS):
+    """SPH alone against Brenner at SOUND_GAPS for c = 20 and speeds (small box,
+    ~11 min each on one core), made unbounded with the committed images of c =
+    20 (results/squeeze3d.dat: small box and unbounded, additive in 1/lambda;
+    Stokes images, the same for every c), written to results/sound_speed.txt"""
+    centres = pair_centres(BOX, S0)
+    runs = {20.0: squeeze_run(work, BOX, centres, True, S0, S1)}
+    for c in speeds:
+        runs[c] = squeeze_run(work, BOX, centres, False, S0, WIDE_S1, c=c)
+    committed = np.loadtxt(os.path.join(results_dir(NAME), "squeeze3d.dat"))
+    keep = ~np.isnan(committed[:, 7])
+    rows = committed[keep][::-1]            # gaps increasing
+    lines = [f"# squeeze3d: SPH alone / Brenner against the sound speed (box {SMALL_NAME}, beta_max 10, Re 0.1, "
+             "the same time step); unbounded with c = 20's images",
+             "# (results/squeeze3d.dat, additive in 1/lambda). 'committed' is c = 20's small box there (a check "
+             "that this build repeats it).",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import squeeze3d; squeeze3d.sound_speed_study('W')\""
+             " (PYTHONPATH=tools)",
+             "# s/a   Brenner  committed  " + "  ".join(f"c={c:g}: box, unbounded" for c in runs)]
+    for s in SOUND_GAPS:
+        ref = brenner_two_spheres(s)
+        small20 = float(np.interp(s, rows[:, 0], rows[:, 2]))
+        free20 = float(np.interp(s, rows[:, 0], rows[:, 7]))
+        images = 1.0 / small20 - 1.0 / free20
+        cols = []
+        for c, (gaps, lam) in runs.items():
+            plain = at_gap(gaps, lam, s)
+            cols.append(f"{plain / ref:.3f} {1.0 / (1.0 / plain - images) / ref:.3f}")
+        lines.append(f"{s:<6g} {ref:<8.4f} {small20 / ref:<10.3f} " + "  ".join(f"{x:<21s}" for x in cols))
+        print(lines[-1], flush=True)
+    with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
