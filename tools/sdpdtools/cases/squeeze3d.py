@@ -112,8 +112,8 @@ def squeeze_run(work, box, centres, lub, s0, s1, nprocs=2, beta_max=10, dx=DX, c
     data = os.path.join(wd, "data.squeeze")
     cmd = ["/usr/bin/python3", BUILDER, "--dim", "3", "--box", *map(str, box), "--dx", str(dx),
            "--rc", f"{cutoff(dx):.10g}", "--radius", "1", "-o", data]
-    for c in centres:
-        cmd += ["--at", *map(str, c)]
+    for centre in centres:
+        cmd += ["--at", *map(str, centre)]
     subprocess.run(cmd, check=True, capture_output=True)
     variables = dict(data=data, lub="yes" if lub else "no", s0=s0, s1=s1, beta_max=beta_max, sc=SC_RUN)
     if dx != DX:                    # the finished runs at DX were keyed without it
