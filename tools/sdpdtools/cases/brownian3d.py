@@ -330,34 +330,42 @@ def report(work, v, runs, seeds, tend):
     save_png(fig, os.path.join(out_dir, "brownian3d.png"))
 
 
-# The sound speed and the drag (session 23): c = 15 v_th (the runs') and twice
-# that, at the runs' time step (0.36 of the sound limit at 15 v_th, so 0.72 of
-# it at 30 v_th; the viscous limit over beta_max is unchanged)
-SOUND_FACTORS = (1.0, 2.0)
+# The sound speed and the drag (session 23): c = 15 v_th (the runs') up to four
+# times that, at the runs' time step (0.36 of the sound limit at 15 v_th, so
+# 0.72 of it at 30 v_th; the viscous limit over beta_max is unchanged) or the
+# sound limit where that is smaller (T = 0 only)
+SOUND_FACTORS = (1.0, 2.0, 3.0, 4.0)
+SOUND_MAX_DT_FACTOR = 1.0
 
 
-def sound_speed_study(work, factors=SOUND_FACTORS):
+def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT)):
     """K/K_ZH of the held sphere at T = 0 and kB T = 1 for c = factor x 15 v_th
-    (held_sphere_einstein; ~45 min per factor on one core), written to
-    results/sound_speed.txt"""
+    (held_sphere_einstein; ~45 min per factor on one core at the runs' step),
+    written to results/sound_speed.txt; kB T = 1 only for factors up to 2 (a
+    factor 3 or 4 takes 13-19 min at T = 0)"""
     c0 = sound_speed(DX, dim=3)
     h = 1.33 * DX
     dt_visc = 0.125 * h * h / NU
-    dt = DT_FACTOR * min(dt_visc, 0.25 * h / c0)
+    dt_runs = DT_FACTOR * min(dt_visc, 0.25 * h / c0)
     K_ZH = drag3d.reference(C)
     lines = ["# brownian3d: the drag K = F/(eta V) of the sphere held fixed in the cell of the Brownian runs "
              "(held_sphere_einstein: pb 0, beta_max 3, nu 20, a/dx 5.04),",
-             f"# at the runs' time step {dt:.4g} for every sound speed; K_ZH = {K_ZH:.2f} (Zick & Homsy).",
+             f"# at the runs' time step {dt_runs:.4g} or the sound limit 0.25 h/c if smaller; K_ZH = {K_ZH:.2f} (Zick & Homsy).",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d; "
              "brownian3d.sound_speed_study('W')\" (PYTHONPATH=tools)",
-             "# c/v_th  c       kB T  K       +-     K/K_ZH"]
+             "# c/v_th  c       dt        kB T  K       +-     K/K_ZH"]
     for factor in factors:
         c = factor * c0
-        dtfactor = dt / min(dt_visc, 0.25 * h / c)
-        for T, blocks in ((0.0, EINSTEIN_BLOCKS), (KT, THERMAL_DRAG_BLOCKS)):
+        limit = min(dt_visc, 0.25 * h / c)
+        dtfactor = min(dt_runs / limit, SOUND_MAX_DT_FACTOR)
+        for T in temperatures:
+            if T > 0 and factor > 2:
+                continue
+            blocks = THERMAL_DRAG_BLOCKS if T > 0 else EINSTEIN_BLOCKS
             D, se = held_sphere_einstein(os.path.join(work, f"c{factor:g}_T{T:g}"), T, blocks, c=c, dtfactor=dtfactor)
             K = KT / (NU * D)
-            lines.append(f"{15 * factor:<7g} {c:<7.1f} {T:<5g} {K:<7.2f} {K * se / D:<6.2f} {K / K_ZH:.3f}")
+            lines.append(f"{15 * factor:<7g} {c:<7.1f} {dtfactor * limit:<9.4g} {T:<5g} {K:<7.2f} {K * se / D:<6.2f} "
+                         f"{K / K_ZH:.3f}")
             print(lines[-1], flush=True)
     with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
