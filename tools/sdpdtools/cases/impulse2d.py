@@ -122,6 +122,11 @@ def disk_response(t, nu):
     return laplace_inverse(transform, t)
 
 
+def unbounded(t, p0, nu):
+    """u(t) of a point impulse p0 in unbounded 2D fluid (rho = 1): p0/(8 pi nu t)"""
+    return p0 / (8 * math.pi * nu * t)
+
+
 def fit_exponent(t, u, lo, hi):
     keep = (t >= lo) & (t <= hi) & (u > 0)
     return np.polyfit(np.log(t[keep]), np.log(u[keep]), 1)[0]
@@ -166,7 +171,7 @@ def full(work, v):
     exact = np.full_like(t, np.nan)
     exact[sampled] = p0 * disk_response(t[sampled], nu) / math.pi
     window = sampled & (t >= FIT[0]) & (t <= FIT[1])
-    shifted = p0 / (8 * math.pi * nu * (t[window] + SPREAD / nu))
+    shifted = unbounded(t[window] + SPREAD / nu, p0, nu)
     print(f"{NAME}: integral over the window / the point-impulse lattice sum's {window_ratio(t, u, point, *FIT):.4f}; "
           "the form factor in unbounded flow, the point tail at t + a^2/(2 nu), against the disk's exact response "
           f"there: at most {100 * np.max(np.abs(shifted / exact[window] - 1)):.2f} % apart (information)", flush=True)
@@ -176,12 +181,12 @@ def full(work, v):
                 "  disk, unbounded  periodic lattice sum with the form factor\n")
         for k in range(0, len(t), 5):
             if t[k] > 0:
-                f.write(f"{t[k]:.5g} {u[k]:.6g} {p0 / (8 * math.pi * nu * t[k]):.6g} {point[k]:.6g} "
+                f.write(f"{t[k]:.5g} {u[k]:.6g} {unbounded(t[k], p0, nu):.6g} {point[k]:.6g} "
                         f"{exact[k]:.6g} {ref[k]:.6g}\n")
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     pos = (t > 0) & (u > 0)
     ax.loglog(t[pos], u[pos], "b-", lw=1.2, zorder=5, label="SDPD disk, dx = 0.2, L = 60")
-    ax.loglog(t[t > 0], p0 / (8 * math.pi * nu * t[t > 0]), "k:", label="p0/(8 pi rho nu t), unbounded")
+    ax.loglog(t[t > 0], unbounded(t[t > 0], p0, nu), "k:", label="p0/(8 pi rho nu t), unbounded")
     ax.loglog(t[sampled], exact[sampled], "g-.", lw=0.8, label="disk, unbounded (unsteady Stokes)")
     ax.loglog(t[t > 0.02], point[t > 0.02], "k--", lw=0.8, label="point impulse, periodic box")
     ax.loglog(t[t > 0.02], ref[t > 0.02], "k-", label="periodic box, disk form factor")

@@ -42,10 +42,17 @@ force by +0.17 % (s = 0.45 a): the flow has settled. The force along the line
 of centres near the crossing, zero in Stokes flow, grows from 0.002 (2 a) to
 0.05-0.09 (below 0.35 a, up to 5 % of the sliding force), a repulsion. It is
 not static: the pair held at rest at 0.3 a (in.slide3d with W = 0, by hand)
-feels -0.003 +- 0.003 in the same units. Most likely it is the squeeze
-resistance lagging behind the approach that precedes the crossing (the spheres
-close in until they pass each other; a lag of ~0.04 a in offset would give
-0.06 at 0.3 a); not tested further.
+feels -0.003 +- 0.003 in the same units. Session 23 traced it
+(normal_force_study, results/normal_force.txt: passes at 0.3 a through the
+crossing to the mirror of the start): the part of that force even in the
+offset, which Stokes flow forbids, is 0.059 at c = 20, 0.030 at c = 40 and
+0.011 at c = 80 (Re 0.1, the same time step). It is the weakly compressible
+fluid's squeeze resistance lagging the motion by tau ~ 1.2-2 a/c (0.1 time
+units at c = 20): the approach before the crossing is still being resisted.
+The odd part, the squeeze resistance itself, rises with c too (slope 0.60,
+0.68, 0.70 per unit offset): at c = 20 the squeeze resistance near 0.3 a is
+14 % below its value at c = 80. The sliding force changes by +0.6 % (1.605,
+1.613, 1.616).
 """
 import math
 import os
