@@ -195,7 +195,7 @@ def full(work, v):
 
 # The force along the line of centres (zero at the crossing in Stokes flow):
 # passes through the crossing to the mirror of the start at one gap, with the
-# sound speed and the Reynolds number varied (in.slide3d's c 20, Re 0.1 first)
+# sound speed varied (in.slide3d's c 20 first; Re 0.1 throughout)
 NORMAL_GAP = 0.3
 NORMAL_SETTINGS = (dict(), dict(c=40.0), dict(c=80.0))
 ETA = 10.0              # in.slide3d's
@@ -225,7 +225,7 @@ def normal_force_profile(work, s, nprocs=2, **settings):
 
 def normal_force_study(work, nprocs=2):
     """normal_force_profile at NORMAL_GAP for every NORMAL_SETTINGS (~8 min each
-    at 2 ranks, the Re 0.05 pass 16), written to results/normal_force.txt"""
+    at 2 ranks), written to results/normal_force.txt"""
     lines = [f"# slide3d: the force along the line of centres as the spheres pass at s = {NORMAL_GAP} a (box "
              f"{'x'.join(map(str, BOX))}, in.slide3d -var span 2), in units of 6 pi eta a W;",
              "# odd part ~ O1 offset (Stokes: the squeeze resistance), even part E0 + E2 offset^2 (zero in Stokes "
