@@ -341,8 +341,8 @@ SOUND_MAX_DT_FACTOR = 1.0
 def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT)):
     """K/K_ZH of the held sphere at T = 0 and kB T = 1 for c = factor x 15 v_th
     (held_sphere_einstein; ~45 min per factor on one core at the runs' step),
-    written to results/sound_speed.txt; kB T = 1 only for factors up to 2 (a
-    factor 3 or 4 takes 13-19 min at T = 0)"""
+    written to results/sound_speed.txt; kB T = 1 only for factors up to 3 (a
+    factor 3 or 4 takes 13-19 min at T = 0, 3 at kB T = 1 35 min)"""
     c0 = sound_speed(DX, dim=3)
     h = 1.33 * DX
     dt_visc = 0.125 * h * h / NU
@@ -359,7 +359,7 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT)):
         limit = min(dt_visc, 0.25 * h / c)
         dtfactor = min(dt_runs / limit, SOUND_MAX_DT_FACTOR)
         for T in temperatures:
-            if T > 0 and factor > 2:
+            if T > 0 and factor > 3:
                 continue
             blocks = THERMAL_DRAG_BLOCKS if T > 0 else EINSTEIN_BLOCKS
             D, se = held_sphere_einstein(os.path.join(work, f"c{factor:g}_T{T:g}"), T, blocks, c=c, dtfactor=dtfactor)
