@@ -46,10 +46,10 @@ out of the gap (s = 0.035-0.045 a, about dx/5) SPH alone shows a transient
 spike of up to +60 %; a smaller one at s = 0.33 a.
 The sound speed (session 23, sound_speed_study, results/sound_speed.txt): the
 resolution is not what limits SPH alone at 0.25-0.45 a; the fluid's
-compressibility is. The gap pressure, ~(3/2) eta a V/s^2 = 120 at 0.25 a, is
-a third of rho c^2 = 400. The same small-box squeeze at c = 40 (unbounded with
-c = 20's images) is within 5 % of Brenner from 2 a down to 0.2 a, except a
-+5.6 % squeeze-out spike at 0.3 a. At c = 60 it is within 2.2 % down to 0.35 a
+compressibility is. The gap pressure, 3 eta a V/s^2 = 240 at 0.25 a (Reynolds,
+at the centre of the gap), is 0.6 of rho c^2 = 400. The same small-box squeeze
+at c = 40 (unbounded with c = 20's images) is within 5 % of Brenner from 2 a
+down to 0.2 a, except a +5.6 % squeeze-out spike at 0.3 a. At c = 60 it is within 2.2 % down to 0.35 a
 and 8-10 % high at 0.2-0.3 a. Up to c = 66.7 the viscous limit sets the step,
 so a higher c costs nothing; the full case has not been rerun with one.
 """
