@@ -235,3 +235,36 @@ def wall_full(v, work, table):
                 vals += [at_gap(gaps, sph, s) if s >= sc else float("nan"), at_gap(gaps, total, s)]
             f.write(f"{s:g} " + " ".join(f"{x:.5g}" for x in vals) + "\n")
     return runs
+
+
+# The sound speed (session 23): in 3D SPH alone's squeeze deficit is mostly the
+# fluid's compressibility at c = 20 (squeeze3d.sound_speed_study). The same
+# question in 2D, dx = 0.2, at c = 20 and 60 (the same step: the viscous limit)
+SOUND_SPEEDS = (20.0, 60.0)
+SOUND_GAPS = (1.4, 1.0, 0.7, 0.5, 0.45, 0.35, 0.3, 0.225, 0.2, 0.15, 0.1, 0.05, 0.02, 0.015)
+
+
+def sound_speed_study(work, speeds=SOUND_SPEEDS):
+    """SPH alone and SPH + correction against the exact force for each c (the
+    full case's two disks at dx 0.2, ~4 min each on one core), written to
+    results/sound_speed.txt"""
+    args = ["--box", "20", "14", "--at", "8", "7", "--at", "12", "7"]
+    runs = {c: pushed_run(os.path.join(work, f"dx0.2_c{c:g}"), "data.squeeze", args, SCRIPT,
+                          dict(lub="yes", s0=2.0, s1=0.01, beta_max=1.5, c=c), 0.2, near_field, 1)
+            for c in speeds}
+    lines = ["# squeeze2d: two disks, dx = 0.2, beta_max 1.5, Re 0.1, s_c = r_c/2, against the sound speed; "
+             "force / exact (stokes2d.squeeze_force)",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import squeeze2d; squeeze2d.sound_speed_study('W')\""
+             " (PYTHONPATH=tools)",
+             "# s/a    " + "  ".join(f"c={c:g}: SPH alone, corrected" for c in speeds)]
+    for s in SOUND_GAPS:
+        exact = stokes2d.squeeze_force(s)
+        lines.append(f"{s:<8g} " + "  ".join(f"{at_gap(g, sph, s) / exact:<8.3f} {at_gap(g, total, s) / exact:<16.3f}"
+                                             for g, sph, total, _ in runs.values()))
+    for c, (g, sph, total, sc) in runs.items():
+        err, where = worst_ratio(g, total, LOWEST, sc / 2)
+        lines.append(f"# c = {c:g}: corrected force worst over {LOWEST:g} ... r_c/4: {100 * err:+.1f} % at s = "
+                     f"{where:.3g} a; SPH alone within 5 % from 1.2 a down to {resolved_down_to(g, sph):.3g} a")
+    print("\n".join(lines), flush=True)
+    with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
