@@ -27,10 +27,10 @@ four seeds (4.0 % with three).
 The sound speed (session 23, sound_speed_study, results/sound_speed.txt): the
 held sphere's drag depends on c as it does on pb. At T = 0 it is 0.896, 0.960,
 1.001 and 1.025 of Zick & Homsy's at c = 15, 30, 45 and 60 v_th (the same step
-up to 30 v_th, the sound limit above); at kB T = 1 it is 0.892 and 0.930 at 15
-and 30 v_th. It runs past the exact value, so at a/dx 5 no c is the converged
-drag; a run at 45 v_th would meet Zick & Homsy's drag at T = 0 by choice of c,
-not by convergence.
+up to 30 v_th, the sound limit above); at kB T = 1 it is 0.892, 0.930 and
+1.000 at 15, 30 and 45 v_th. It runs past the exact value, so at a/dx 5 no c
+is the converged drag; runs at 45 v_th would meet Zick & Homsy's drag by
+choice of c, not by convergence.
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
