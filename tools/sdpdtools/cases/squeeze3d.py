@@ -49,8 +49,8 @@ resolution is not what limits SPH alone at 0.25-0.45 a; the fluid's
 compressibility is. The gap pressure, 3 eta a V/s^2 = 240 at 0.25 a (Reynolds,
 at the centre of the gap), is 0.6 of rho c^2 = 400. The same small-box squeeze
 at c = 40 (unbounded with c = 20's images) is within 5 % of Brenner from 2 a
-down to 0.2 a, except a +5.6 % squeeze-out spike at 0.3 a. At c = 60 it is within 2.2 % down to 0.35 a
-and 8-10 % high at 0.2-0.3 a. Up to c = 66.7 the viscous limit sets the step,
+down to 0.2 a, except a +5.6 % squeeze-out spike at 0.3 a. At c = 60 it is
+within 2.2 % down to 0.35 a and 8-10 % high at 0.2-0.3 a. Up to c = 66.7 the viscous limit sets the step,
 so a higher c costs nothing; the full case has not been rerun with one.
 """
 import math
@@ -327,11 +327,10 @@ def sound_speed_study(work, speeds=SOUND_SPEEDS):
         ref = brenner_two_spheres(s)
         small20 = float(np.interp(s, rows[:, 0], rows[:, 2]))
         free20 = float(np.interp(s, rows[:, 0], rows[:, 7]))
-        images = 1.0 / small20 - 1.0 / free20
         cols = []
         for c, (gaps, lam) in runs.items():
             plain = at_gap(gaps, lam, s)
-            cols.append(f"{plain / ref:.3f} {1.0 / (1.0 / plain - images) / ref:.3f}")
+            cols.append(f"{plain / ref:.3f} {with_images_of(plain, small20, free20) / ref:.3f}")
         lines.append(f"{s:<6g} {ref:<8.4f} {small20 / ref:<10.3f} " + "  ".join(f"{x:<21s}" for x in cols))
         print(lines[-1], flush=True)
     with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
