@@ -75,11 +75,15 @@ def correction(s, sc, form=near_field):
     return max(0.0, form(s) - form(sc)) if s < sc else 0.0
 
 
-def squeeze_run(work, box, centres, dx, s0, s1, nprocs=2):
-    """Two disks at centres pushed together from gap s0 to s1 (in.squeeze2d)."""
-    at = [arg for c in centres for arg in ("--at", *map(str, c))]
-    return pushed_run(os.path.join(work, f"dx{dx:g}"), "data.squeeze", ["--box", *map(str, box), *at], SCRIPT,
-                      dict(lub="yes", s0=s0, s1=s1, beta_max=1.5), dx, near_field, nprocs)
+def squeeze_run(work, box, centres, dx, s0, s1, nprocs=2, c=None):
+    """Two disks at centres pushed together from gap s0 to s1 (in.squeeze2d;
+    c: another sound speed than the input's)."""
+    at = [arg for centre in centres for arg in ("--at", *map(str, centre))]
+    variables = dict(lub="yes", s0=s0, s1=s1, beta_max=1.5)
+    if c:
+        variables["c"] = c
+    return pushed_run(os.path.join(work, f"dx{dx:g}" + (f"_c{c:g}" if c else "")), "data.squeeze",
+                      ["--box", *map(str, box), *at], SCRIPT, variables, dx, near_field, nprocs)
 
 
 def wall_run(work, dx, s0, s1, box=(20, 14), nprocs=1):
@@ -248,10 +252,7 @@ def sound_speed_study(work, speeds=SOUND_SPEEDS):
     """SPH alone and SPH + correction against the exact force for each c (the
     full case's two disks at dx 0.2, ~4 min each on one core), written to
     results/sound_speed.txt"""
-    args = ["--box", "20", "14", "--at", "8", "7", "--at", "12", "7"]
-    runs = {c: pushed_run(os.path.join(work, f"dx0.2_c{c:g}"), "data.squeeze", args, SCRIPT,
-                          dict(lub="yes", s0=2.0, s1=0.01, beta_max=1.5, c=c), 0.2, near_field, 1)
-            for c in speeds}
+    runs = {c: squeeze_run(work, (20, 14), [(8, 7), (12, 7)], 0.2, 2.0, 0.01, nprocs=1, c=c) for c in speeds}
     lines = ["# squeeze2d: two disks, dx = 0.2, beta_max 1.5, Re 0.1, s_c = r_c/2, against the sound speed; "
              "force / exact (stokes2d.squeeze_force)",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import squeeze2d; squeeze2d.sound_speed_study('W')\""
