@@ -56,9 +56,12 @@ def array_drag(C):
     return 4 * math.pi / (-0.5 * math.log(C) - 0.738 + C - 0.887 * C ** 2 + 2.039 * C ** 3)
 
 
-def sound_speed(dx, dim=2):
-    """15 v_th, v_th = sqrt(kB T/m) of a fluid particle of mass rho dx^dim"""
-    return 15.0 * math.sqrt(KT / dx ** dim)
+CFAC = 15.0             # c / v_th of validation.md's T1 (in.brownian's cfac)
+
+
+def sound_speed(dx, dim=2, cfac=CFAC):
+    """cfac v_th, v_th = sqrt(kB T/m) of a fluid particle of mass rho dx^dim"""
+    return cfac * math.sqrt(KT / dx ** dim)
 
 
 def thermal_drag_diffusion(work, g, total_mass, settle):
@@ -70,7 +73,7 @@ def thermal_drag_diffusion(work, g, total_mass, settle):
     return mean_and_error(D)
 
 
-def einstein(work, dx, thermal=False):
+def einstein(work, dx, thermal=False, cfac=CFAC):
     """kB T / (eta K_dx): D that the Einstein relation gives with the drag K_dx
     this model has at this dx (a fixed disk in the same periodic box, flow
     driven by a body force g on the fluid, as B1), so that D itself tests the
@@ -87,7 +90,7 @@ def einstein(work, dx, thermal=False):
                    check=True, capture_output=True)
     g = 6.0 if thermal else 0.18
     extra = dict(T=KT, tend=100.0, nblk=40) if thermal else dict(tend=1.5)
-    run(drag2d.SCRIPT, work, dict(data=data, L=L, dx=dx, g=g, eta=NU, c=sound_speed(dx), beta_max=BETA_MAX,
+    run(drag2d.SCRIPT, work, dict(data=data, L=L, dx=dx, g=g, eta=NU, c=sound_speed(dx, cfac=cfac), beta_max=BETA_MAX,
                                   **extra), reuse=True)
     if thermal:                             # the first 10 time units settle the flow
         return thermal_drag_diffusion(work, g, cell_mass(data, dx, 2, math.pi), settle=4)
@@ -95,7 +98,7 @@ def einstein(work, dx, thermal=False):
     return KT / (NU * (F_disk + g * math.pi) / (NU * V))
 
 
-def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid"):
+def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid", cfac=CFAC):
     """Run (or reuse the finished run in work with the same settings) and read it."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.disk")
@@ -104,8 +107,11 @@ def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid"):
                    check=True, capture_output=True)
     atoms = data_atoms(data)
     tracer = next(int(w[0]) for w in atoms if w[2] == "2")
-    run(SCRIPT, work, dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed,
-                           extrapolate=extrapolate), nprocs=nprocs, reuse=True)
+    variables = dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed,
+                     extrapolate=extrapolate)
+    if cfac != CFAC:                # the runs at CFAC were keyed without it
+        variables["cfac"] = cfac
+    run(SCRIPT, work, variables, nprocs=nprocs, reuse=True)
     return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, dx, 2, math.pi))
 
 
@@ -309,3 +315,42 @@ def plot_velocity_pdf(ax, series, xlabel):
     ax.set_ylim(1e-5, 1)
     ax.set_xlabel(xlabel)
     ax.legend(fontsize=8)
+
+
+# The sound speed (session 24): the thermal 2D fluid at c = 15 v_th is 5 %
+# thinner than its input viscosity (results/viscosity.txt), about its input at
+# 30 v_th; D at dx 0.2 is 7.45 % above the Einstein value with the T = 0 drag
+# at 15 v_th (the FAIL line of summary.txt). The same check at 30 v_th, where
+# the time step is the sound limit's (1.5 times the steps).
+STUDY_CFAC, STUDY_SEEDS, STUDY_TIME = 30.0, (2468, 1357), 1200.0
+
+
+def sound_speed_study(work, cfac=STUDY_CFAC, seeds=STUDY_SEEDS, tend=STUDY_TIME):
+    """dx 0.2 at c = cfac v_th: D (the seeds pooled, ~45 min each on one core)
+    against kB T/(eta K_dx) with the T = 0 drag at the same c, beside the
+    committed 15 v_th run (results/brownian.dat), written to
+    results/sound_speed.txt"""
+    dx = 0.2
+    res = analyse([simulate(os.path.join(work, f"dx{dx:g}_c{cfac:g}_seed{seed}"), dx, tend, seed=seed, cfac=cfac)
+                   for seed in seeds])
+    ref = references(res["total_mass"])
+    D_einstein = einstein(os.path.join(work, f"dx{dx:g}_c{cfac:g}_drag"), dx, cfac=cfac)
+    committed = np.loadtxt(os.path.join(results_dir(NAME), "brownian.dat"), ndmin=2)
+    row = committed[committed[:, 0] == dx][0]
+    rows = [(CFAC, f"{row[1]:g} (committed)", row[2], row[3], row[4], row[6], row[7]),
+            (cfac, f"{len(seeds)} x {tend:g}", res["D"], res["D_se"], D_einstein, res["v2"], res["v2_se"])]
+    lines = [f"# brownian (T1): D of the disk at dx {dx:g} against the sound speed c = cfac v_th (v_th = "
+             f"sqrt(kB T/m) = {math.sqrt(KT / dx ** 2):g}), L {L:g}, nu {NU:g}, kB T {KT:g}, dt 0.5 of the smaller "
+             "limit;",
+             "# D_E = kB T/(eta K_dx), K_dx the drag of the disk held fixed at T = 0 with the same c; D's error "
+             "is its standard error (blocks, or the seeds' scatter if larger).",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian; brownian.sound_speed_study('W')\""
+             " (PYTHONPATH=tools)",
+             "# cfac  time            D          +- %   D_E        D/D_E - 1        <V_x^2>/MB - 1"]
+    for c, time, D, D_se, D_E, v2, v2_se in rows:
+        lines.append(f"{c:<5g} {time:<15s} {D:<10.5g} {100 * D_se / D:<5.2f} {D_E:<10.5g} "
+                     f"{100 * (D / D_E - 1):+6.2f} % ({(D / D_E - 1) / (D_se / D):+.1f} s.e.)  "
+                     f"{100 * (v2 / ref['v2'] - 1):+.2f} +- {100 * v2_se / ref['v2']:.2f} %")
+        print(lines[-1], flush=True)
+    with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
