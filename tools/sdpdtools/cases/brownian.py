@@ -322,11 +322,11 @@ def plot_velocity_pdf(ax, series, xlabel):
 # 30 v_th; D at dx 0.2 is 7.45 % above the Einstein value with the T = 0 drag
 # at 15 v_th (the FAIL line of summary.txt). The same check at 30 v_th, where
 # the time step is the sound limit's (1.5 times the steps).
-STUDY_CFAC, STUDY_SEEDS, STUDY_TIME = 30.0, (2468, 1357), 1200.0
+STUDY_CFAC, STUDY_SEEDS, STUDY_TIME = 30.0, (2468, 1357), 600.0
 
 
 def sound_speed_study(work, cfac=STUDY_CFAC, seeds=STUDY_SEEDS, tend=STUDY_TIME):
-    """dx 0.2 at c = cfac v_th: D (the seeds pooled, ~45 min each on one core)
+    """dx 0.2 at c = cfac v_th: D (the seeds pooled, ~23 min each on one core)
     against kB T/(eta K_dx) with the T = 0 drag at the same c, beside the
     committed 15 v_th run (results/brownian.dat), written to
     results/sound_speed.txt"""
