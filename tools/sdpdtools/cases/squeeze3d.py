@@ -276,7 +276,8 @@ def full(work, v):
                 free_s = at_gap(g_wide, free_curve, s) if inside else math.nan
                 fine_s = at_gap(g_wide, fine_curve, s) if inside else math.nan
                 f.write(f"{s:.5g} {brenner_two_spheres(s):.5g} {sph[k]:.5g} {default[k]:.5g} "
-                        f"{tuned[k]:.5g} {at_gap(g15, sph15, s):.5g} {wide:.5g} {free_s:.5g} {fine_s:.5g} {half_h[k]:.5g}\n")
+                        f"{tuned[k]:.5g} {at_gap(g15, sph15, s):.5g} {wide:.5g} {free_s:.5g} {fine_s:.5g} "
+                        f"{half_h[k]:.5g}\n")
     fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
     s_th = np.logspace(-2, math.log10(2.0), 100)
     ax.loglog(s_th, [brenner_two_spheres(s) for s in s_th], "k-", lw=2, label="Brenner (exact)")
@@ -347,8 +348,8 @@ def sound_speed_study(work, speeds=SOUND_SPEEDS):
     keep = ~np.isnan(committed[:, 7])
     rows = committed[keep][::-1]            # gaps increasing
     lines = [f"# squeeze3d: SPH alone / Brenner against the sound speed (box {SMALL_NAME}, beta_max 10, Re 0.1, "
-             f"the case's dtfactor {DTFACTOR:g}, the others {FAR_DTFACTOR:g}); unbounded with the case's (c = {CASE_C:g}) "
-             "images",
+             f"the case's dtfactor {DTFACTOR:g}, the others {FAR_DTFACTOR:g}); unbounded with the case's "
+             f"(c = {CASE_C:g}) images",
              f"# (results/squeeze3d.dat, additive in 1/lambda). 'committed' is c = {CASE_C:g}'s small box there "
              "(a check that this build repeats it).",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import squeeze3d; squeeze3d.sound_speed_study('W')\""
