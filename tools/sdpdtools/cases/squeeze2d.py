@@ -34,7 +34,13 @@ towards a wall of a 20 x 14 channel, against the near-field form of the fix
 for a cylinder at a plane (near_field_wall; leading term Reynolds'
 3 sqrt(2) pi (a/s)^1.5), the same 5 % check from r_c/4 down to 0.015 a.
 Measured: within 3.3 % (dx 0.2) and 2.7 % (dx 0.1).
+
+The cap (session 25, cap_study, information): the 3D case's beta_max 10, c = 40
+and a quarter of the step leave SPH alone 0.83 of the exact force at r_c/2 at
+both dx (0.72 / 0.64 with the cap 1.5), and the correction from s_c = r_c/2 then
+overshoots by 14-24 %; this case's defaults are the best of the settings tried.
 """
+import functools
 import math
 import os
 import subprocess
@@ -52,6 +58,8 @@ SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.squeeze2d")
 WALL_SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.squeeze_wall")
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 A1, A2 = 3 * math.pi * math.sqrt(2) / 4, 231 * math.pi * math.sqrt(2) / 80
+BETA_MAX = 1.5         # the pair's default cap (squeeze3d takes 10)
+DTFACTOR = 0.5         # the step: half the smaller stability limit (squeeze3d takes 0.25)
 LOWEST = 0.015         # the runs stop at s = 0.01 a; the last sample is at ~0.013 a
 
 
@@ -75,14 +83,19 @@ def correction(s, sc, form=near_field):
     return max(0.0, form(s) - form(sc)) if s < sc else 0.0
 
 
-def squeeze_run(work, box, centres, dx, s0, s1, nprocs=2, c=None):
+def squeeze_run(work, box, centres, dx, s0, s1, nprocs=2, c=None, beta_max=BETA_MAX, dtfactor=DTFACTOR):
     """Two disks at centres pushed together from gap s0 to s1 (in.squeeze2d;
-    c: another sound speed than the input's)."""
+    c: another sound speed than the input's; dtfactor: the step as a fraction
+    of the smaller stability limit)."""
     at = [arg for centre in centres for arg in ("--at", *map(str, centre))]
-    variables = dict(lub="yes", s0=s0, s1=s1, beta_max=1.5)
+    variables = dict(lub="yes", s0=s0, s1=s1, beta_max=beta_max)
     if c:
         variables["c"] = c
-    return pushed_run(os.path.join(work, f"dx{dx:g}" + (f"_c{c:g}" if c else "")), "data.squeeze",
+    if dtfactor != DTFACTOR:
+        variables["dtfactor"] = dtfactor
+    wd = (f"dx{dx:g}" + (f"_c{c:g}" if c else "") + (f"_beta{beta_max:g}" if beta_max != BETA_MAX else "")
+          + (f"_dt{dtfactor:g}" if dtfactor != DTFACTOR else ""))
+    return pushed_run(os.path.join(work, wd), "data.squeeze",
                       ["--box", *map(str, box), *at], SCRIPT, variables, dx, near_field, nprocs)
 
 
@@ -120,11 +133,13 @@ def worst_ratio(gaps, values, lo, hi, points=12, reference=None):
     return worst, where
 
 
-def resolved_down_to(gaps, values, start=1.2, limit=0.05):
-    """The smallest gap reached from start downwards with values within limit of exact."""
+def resolved_down_to(gaps, values, start=1.2, limit=0.05, reference=None):
+    """The smallest gap reached from start downwards with values within limit of
+    exact (reference: a function of the gap, default the exact two-disk force)."""
+    reference = reference or stokes2d.squeeze_force
     last = start
     for s in np.geomspace(start, LOWEST, 80):
-        if abs(at_gap(gaps, values, s) / stokes2d.squeeze_force(s) - 1.0) > limit:
+        if abs(at_gap(gaps, values, s) / reference(s) - 1.0) > limit:
             break
         last = s
     return last
@@ -268,4 +283,58 @@ def sound_speed_study(work, speeds=SOUND_SPEEDS):
                      f"{where:.3g} a; SPH alone within 5 % from 1.2 a down to {resolved_down_to(g, sph):.3g} a")
     print("\n".join(lines), flush=True)
     with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+# The cap (session 25): in 3D the pair's default beta_max 1.5 leaves SPH alone
+# below Brenner at every gap, and the case takes 10, c = 40 and a quarter of the
+# step limit (squeeze3d). This case has beta_max 1.5, c = 20 and half the step.
+# The same two disks with the 3D case's settings one by one, and the corrected
+# force for several s_c (the motion is prescribed: one run serves every s_c).
+# A setting: (beta_max, c, dtfactor).
+CAP_SETTINGS = ((1.5, 20.0, 0.5), (10.0, 20.0, 0.5), (10.0, 20.0, 0.25), (10.0, 40.0, 0.25), (1.5, 40.0, 0.25))
+CAP_FRACTIONS = (0.25, 0.35, 0.5, 0.55)
+
+
+def cap_study(work, settings=CAP_SETTINGS, dxs=(0.2, 0.1)):
+    """SPH alone and SPH + correction against the exact force for each setting
+    (the full case's two disks; dx 0.2: seconds, dx 0.1: 2-8 min each on one
+    core), written to results/cap_study.txt"""
+    lines = ["# squeeze2d: two disks, Re 0.1, against the cap beta_max, the sound speed c and the step (dtfactor of "
+             "the smaller limit); force / exact (stokes2d.squeeze_force); corrected: SPH alone + the fix's "
+             "correction below s_c",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import squeeze2d; squeeze2d.cap_study('W')\""
+             " (PYTHONPATH=tools)"]
+    exact_force = functools.lru_cache(maxsize=None)(stokes2d.squeeze_force)   # the same gaps for every run
+    summary = []
+    for dx in dxs:
+        rc = 4.5 * dx
+        runs = {setting: squeeze_run(work, (20, 14), [(8, 7), (12, 7)], dx, 2.0, 0.01, nprocs=1,
+                                     beta_max=setting[0], c=setting[1] if setting[1] != 20.0 else None,
+                                     dtfactor=setting[2])
+                for setting in settings}
+        lines.append(f"# dx {dx:g} (r_c = {rc:g}); per setting beta_max/c/dtfactor: SPH alone, then corrected with "
+                     "s_c = " + ", ".join(f"{f:g}" for f in CAP_FRACTIONS) + " r_c")
+        lines.append("# s/a    " + " | ".join(f"{b:g}/{c:g}/{d:g}".ljust(6 + 7 * len(CAP_FRACTIONS))
+                                            for b, c, d in settings))
+        for s in SOUND_GAPS:
+            exact = exact_force(s)
+            cols = []
+            for gaps, sph, _, _ in runs.values():
+                sph_s = at_gap(gaps, sph, s)
+                cols.append(f"{sph_s / exact:6.3f}" + "".join(
+                    f" {(sph_s + correction(s, f * rc)) / exact:6.3f}" for f in CAP_FRACTIONS))
+            lines.append(f"{s:<8g} " + " | ".join(cols))
+        for (b, c, d), (gaps, sph, _, _) in runs.items():
+            worst = []
+            for f in CAP_FRACTIONS:
+                other = np.array([x + correction(g, f * rc) for g, x in zip(gaps, sph)])
+                low, where = worst_ratio(gaps, other, LOWEST, rc / 4, reference=exact_force)
+                worst.append(f"{f:g} r_c {100 * low:+.1f} % (at {where:.3g} a)")
+            down_to = resolved_down_to(gaps, sph, reference=exact_force)
+            summary.append(f"# dx {dx:g}, beta_max {b:g}, c {c:g}, dtfactor {d:g}: SPH alone within 5 % from 1.2 a "
+                           f"down to {down_to:.3g} a; corrected, worst over {LOWEST:g} ... r_c/4: " + ", ".join(worst))
+    lines += summary
+    print("\n".join(lines), flush=True)
+    with open(os.path.join(results_dir(NAME), "cap_study.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
