@@ -63,6 +63,10 @@ DTFACTOR = 0.5         # the step: half the smaller stability limit (squeeze3d t
 LOWEST = 0.015         # the runs stop at s = 0.01 a; the last sample is at ~0.013 a
 
 
+# the exact force takes ~1 s a gap; the checks and studies ask for the same gaps again
+exact_force = functools.lru_cache(maxsize=None)(stokes2d.squeeze_force)
+
+
 def near_field(s):
     return A1 * (2.0 / s) ** 1.5 + A2 * (2.0 / s) ** 0.5
 
@@ -124,7 +128,7 @@ def pushed_run(wd, data_name, builder_args, script, variables, dx, form, nprocs)
 def worst_ratio(gaps, values, lo, hi, points=12, reference=None):
     """Largest |value/reference - 1| over log-spaced gaps in [lo, hi], and where
     (reference: a function of the gap, default the exact two-disk force)."""
-    reference = reference or stokes2d.squeeze_force
+    reference = reference or exact_force
     worst, where = 0.0, lo
     for s in np.geomspace(lo, hi, points):
         err = at_gap(gaps, values, s) / reference(s) - 1.0
@@ -136,7 +140,7 @@ def worst_ratio(gaps, values, lo, hi, points=12, reference=None):
 def resolved_down_to(gaps, values, start=1.2, limit=0.05, reference=None):
     """The smallest gap reached from start downwards with values within limit of
     exact (reference: a function of the gap, default the exact two-disk force)."""
-    reference = reference or stokes2d.squeeze_force
+    reference = reference or exact_force
     last = start
     for s in np.geomspace(start, LOWEST, 80):
         if abs(at_gap(gaps, values, s) / reference(s) - 1.0) > limit:
@@ -192,7 +196,7 @@ def full(work, v):
         f.write("# gap/a  F/(eta V) per unit length: exact  near-field  SPH alone dx0.2  corrected dx0.2  "
                 "SPH alone dx0.1  corrected dx0.1\n")
         for s in table:
-            vals = [stokes2d.squeeze_force(s), near_field(s)]
+            vals = [exact_force(s), near_field(s)]
             for dx in (0.2, 0.1):
                 gaps, sph, total, sc = runs[dx]
                 # SPH alone only where the correction is off (below s_c the fix's
@@ -205,7 +209,7 @@ def full(work, v):
     walls = wall_full(v, work, table)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 4.6))
     s = np.geomspace(0.01, 2.0, 60)
-    ax.loglog(s, [stokes2d.squeeze_force(x) for x in s], "k-", lw=2, label="exact (two disks, unbounded)")
+    ax.loglog(s, [exact_force(x) for x in s], "k-", lw=2, label="exact (two disks, unbounded)")
     ax.loglog(s, near_field(s), "k:", label="near field A1 (2a/s)^1.5 + A2 (2a/s)^0.5")
     plot_runs(ax, runs)
     ax.set_xlabel("gap s/a")
@@ -274,7 +278,7 @@ def sound_speed_study(work, speeds=SOUND_SPEEDS):
              " (PYTHONPATH=tools)",
              "# s/a    " + "  ".join(f"c={c:g}: SPH alone, corrected" for c in speeds)]
     for s in SOUND_GAPS:
-        exact = stokes2d.squeeze_force(s)
+        exact = exact_force(s)
         lines.append(f"{s:<8g} " + "  ".join(f"{at_gap(g, sph, s) / exact:<8.3f} {at_gap(g, total, s) / exact:<16.3f}"
                                              for g, sph, total, _ in runs.values()))
     for c, (g, sph, total, sc) in runs.items():
@@ -305,7 +309,6 @@ def cap_study(work, settings=CAP_SETTINGS, dxs=(0.2, 0.1)):
              "correction below s_c",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import squeeze2d; squeeze2d.cap_study('W')\""
              " (PYTHONPATH=tools)"]
-    exact_force = functools.lru_cache(maxsize=None)(stokes2d.squeeze_force)   # the same gaps for every run
     summary = []
     for dx in dxs:
         rc = 4.5 * dx
@@ -329,9 +332,9 @@ def cap_study(work, settings=CAP_SETTINGS, dxs=(0.2, 0.1)):
             worst = []
             for f in CAP_FRACTIONS:
                 other = np.array([x + correction(g, f * rc) for g, x in zip(gaps, sph)])
-                low, where = worst_ratio(gaps, other, LOWEST, rc / 4, reference=exact_force)
+                low, where = worst_ratio(gaps, other, LOWEST, rc / 4)
                 worst.append(f"{f:g} r_c {100 * low:+.1f} % (at {where:.3g} a)")
-            down_to = resolved_down_to(gaps, sph, reference=exact_force)
+            down_to = resolved_down_to(gaps, sph)
             summary.append(f"# dx {dx:g}, beta_max {b:g}, c {c:g}, dtfactor {d:g}: SPH alone within 5 % from 1.2 a "
                            f"down to {down_to:.3g} a; corrected, worst over {LOWEST:g} ... r_c/4: " + ", ".join(worst))
     lines += summary
