@@ -242,6 +242,12 @@ add_test(NAME tools:run_reuse
                  $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/run-reuse)
 set_tests_properties(tools:run_reuse PROPERTIES PASS_REGULAR_EXPRESSION "run_reuse: OK")
 
+# ---- tools/validate keeps the notes of a case's summary.txt when it is rerun
+add_test(NAME tools:summary_notes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary_notes.py ${SDPD_DIR}/tools
+                 ${CMAKE_CURRENT_BINARY_DIR}/summary-notes)
+set_tests_properties(tools:summary_notes PROPERTIES PASS_REGULAR_EXPRESSION "summary_notes: OK")
+
 # ---- the confined (channel) Stokes reference of torque2d and jeffery2d
 add_reference_check(stokes_channel)
 

@@ -1,5 +1,6 @@
 """The one-line verdict every validation case prints, and result files."""
 import os
+import time
 
 from .lammps import TOP
 
@@ -19,6 +20,18 @@ def save_png(fig, path):
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def write_summary(path, case, check_lines):
+    """summary.txt of a full case: a new header line, the notes (# lines) of the
+    file there kept below it (its old header replaced), then the check lines."""
+    notes = []
+    if os.path.exists(path):
+        with open(path) as f:
+            notes = [l.rstrip("\n") for l in f if l.startswith("#") and not l.startswith("# tools/validate")]
+    header = f"# tools/validate {case}  ({time.strftime('%Y-%m-%d')}, {os.uname().machine}, {os.cpu_count()} cores)"
+    with open(path, "w") as f:
+        f.write("\n".join([header, *notes, *check_lines]) + "\n")
 
 
 class Verdicts:
