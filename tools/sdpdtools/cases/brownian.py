@@ -268,8 +268,8 @@ def full(work, v, runs=RUNS):
     D_T, D_T_se = einstein(os.path.join(run_dir(work, dx, runs[0][2][0]), "drag-thermal"), dx, thermal=True)
     se = math.hypot(res["D_se"] / res["D"], D_T_se / D_T)
     v.check(f"{NAME} dx={dx:g}", res["D"], D_T, 300 * se, fmt=".5g",
-            what=f"D vs the Einstein relation with the drag at kB T = 1, kB T/(eta K_dx(T)) (+- {100 * D_T_se / D_T:.2g}%), "
-                 "limit 3 combined standard errors")
+            what=f"D vs the Einstein relation with the drag at kB T = 1, kB T/(eta K_dx(T)) "
+                 f"(+- {100 * D_T_se / D_T:.2g}%), limit 3 combined standard errors")
     for dx, tend, res, ref in results:
         se = res["D_se"] / res["D"]
         v.check(f"{NAME} dx={dx:g}", res["D"], ref["D_einstein"], 300 * se, fmt=".5g",
@@ -329,7 +329,7 @@ def sound_speed_study(work, cfac=STUDY_CFAC, seeds=STUDY_SEEDS, tend=STUDY_TIME)
     """dx 0.2 at c = cfac v_th: D (the seeds pooled, ~23 min each on one core)
     against kB T/(eta K_dx) with the T = 0 drag at the same c, beside the
     committed 15 v_th run (results/brownian.dat), written to
-    results/sound_speed.txt"""
+    results/sound_speed.txt (sound_speed_cC.txt for another cfac C than 30)"""
     dx = 0.2
     res = analyse([simulate(os.path.join(work, f"dx{dx:g}_c{cfac:g}_seed{seed}"), dx, tend, seed=seed, cfac=cfac)
                    for seed in seeds])
@@ -344,13 +344,14 @@ def sound_speed_study(work, cfac=STUDY_CFAC, seeds=STUDY_SEEDS, tend=STUDY_TIME)
              "limit;",
              "# D_E = kB T/(eta K_dx), K_dx the drag of the disk held fixed at T = 0 with the same c; D's error "
              "is its standard error (blocks, or the seeds' scatter if larger).",
-             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian; brownian.sound_speed_study('W')\""
-             " (PYTHONPATH=tools)",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian; brownian.sound_speed_study('W'"
+             + ("" if cfac == STUDY_CFAC else f", cfac={cfac:g}") + ")\" (PYTHONPATH=tools)",
              "# cfac  time            D          +- %   D_E        D/D_E - 1        <V_x^2>/MB - 1"]
     for c, time, D, D_se, D_E, v2, v2_se in rows:
         lines.append(f"{c:<5g} {time:<15s} {D:<10.5g} {100 * D_se / D:<5.2f} {D_E:<10.5g} "
                      f"{100 * (D / D_E - 1):+6.2f} % ({(D / D_E - 1) / (D_se / D):+.1f} s.e.)  "
                      f"{100 * (v2 / ref['v2'] - 1):+.2f} +- {100 * v2_se / ref['v2']:.2f} %")
         print(lines[-1], flush=True)
-    with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
+    name = "sound_speed.txt" if cfac == STUDY_CFAC else f"sound_speed_c{cfac:g}.txt"
+    with open(os.path.join(results_dir(NAME), name), "w") as f:
         f.write("\n".join(lines) + "\n")
