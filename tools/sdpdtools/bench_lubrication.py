@@ -75,7 +75,8 @@ def scaling(work, count, steps=50):
     log = run(script, wd)
     stage = last_thermo(log, "f_lub[8]")
     return dict(count=count, steps=steps, stage=stage, pairs=last_thermo(log, "f_lub[4]"),
-                sweeps=last_thermo(log, "f_lub[1]"), passes=last_thermo(log, "f_lub[9]"), us_body_step=stage / (steps * count) * 1e6)
+                sweeps=last_thermo(log, "f_lub[1]"), passes=last_thermo(log, "f_lub[9]"),
+                us_body_step=stage / (steps * count) * 1e6)
 
 
 def dense_data(work):

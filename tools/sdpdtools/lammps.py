@@ -199,7 +199,8 @@ def read_dump_sorted(path):
     header = blk[8].split()[2:]
     data = np.array([[float(x) for x in l.split()] for l in blk[9:9 + n]])
     data = data[np.argsort(data[:, header.index("id")])]
-    return data[:, header.index("id")], data[:, [header.index(c) for c in (("xu", "yu", "zu") if "xu" in header else ("x", "y", "z"))]]
+    columns = ("xu", "yu", "zu") if "xu" in header else ("x", "y", "z")
+    return data[:, header.index("id")], data[:, [header.index(c) for c in columns]]
 
 
 def rank_invariance(script, work, variables, nprocs_list=(1, 2, 4)):

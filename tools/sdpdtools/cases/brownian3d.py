@@ -357,7 +357,8 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT)):
     K_ZH = drag3d.reference(C)
     lines = ["# brownian3d: the drag K = F/(eta V) of the sphere held fixed in the cell of the Brownian runs "
              "(held_sphere_einstein: pb 0, beta_max 3, nu 20, a/dx 5.04),",
-             f"# at the runs' time step {dt_runs:.4g} or the sound limit 0.25 h/c if smaller; K_ZH = {K_ZH:.2f} (Zick & Homsy).",
+             f"# at the runs' time step {dt_runs:.4g} or the sound limit 0.25 h/c if smaller; "
+             f"K_ZH = {K_ZH:.2f} (Zick & Homsy).",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d; "
              "brownian3d.sound_speed_study('W')\" (PYTHONPATH=tools)",
              "# c/v_th  c       dt        kB T  K       +-     K/K_ZH"]

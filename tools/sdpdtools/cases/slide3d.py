@@ -138,7 +138,8 @@ def full(work, v):
         ratio = periodic_stokes.image_ratio(s, BOX, WIDE_BOX, axis=1)
         free = periodic_stokes.unbounded(small[s][0], wide[s], ratio)
         scale[s] = (1.0 / small[s][0] - 1.0 / free) / images(s, BOX)
-        print(f"{NAME} s = {s} a: SPH alone / theory: box 10x7x7 {small[s][0] / jeffrey_onishi.sliding_resistance(s):.3f}, "
+        print(f"{NAME} s = {s} a: SPH alone / theory: box 10x7x7 "
+              f"{small[s][0] / jeffrey_onishi.sliding_resistance(s):.3f}, "
               f"box 20x14x14 {wide[s] / jeffrey_onishi.sliding_resistance(s):.3f}, unbounded "
               f"{free / jeffrey_onishi.sliding_resistance(s):.3f}; measured images / point-force estimate "
               f"{scale[s]:.2f} (information)", flush=True)

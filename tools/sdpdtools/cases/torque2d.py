@@ -104,7 +104,8 @@ def full(work, v):
                   "(information)", flush=True)
     fig, ax = plt.subplots(figsize=(6, 4.5))
     grid = [-0.01 + 0.001 * k for k in range(71)]
-    ax.plot(grid, [SLOPE * (0.5 * GDOT + w) for w in grid], "k:", label="Stokes unbounded, -4 pi eta a^2 (gdot/2 + Omega)")
+    ax.plot(grid, [SLOPE * (0.5 * GDOT + w) for w in grid], "k:",
+            label="Stokes unbounded, -4 pi eta a^2 (gdot/2 + Omega)")
     ax.plot(grid, [ref_t0 + ref_slope * w for w in grid], "k-", label="Stokes in the 20 x 20 channel")
     for (form, extrapolate, iso), t in torques.items():
         ax.plot(OMEGAS, t, "o--", label=f"SDPD form {form}, extrapolate {extrapolate}"

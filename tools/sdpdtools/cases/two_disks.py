@@ -211,11 +211,12 @@ def compare(v, case, name, strain, r_sim, r_ref, r_free=None):
         v.check(case, x_sim, x_ref, 5.0, what=f"{name} trajectory: x_rel/a where it crosses y_rel = 0")
         v.check(case, s_sim, s_ref, 5.0, what=f"{name} trajectory: strain of that crossing")
     elif s_ref is not None or s_sim is not None:
-        v.check_abs(case, 1.0, 0.0, what=f"{name} trajectory: crosses y_rel = 0 in "
-                    f"{'the reference only (the simulated one stays open)' if s_ref is not None else 'the simulation only'}")
+        where = "the reference only (the simulated one stays open)" if s_ref is not None else "the simulation only"
+        v.check_abs(case, 1.0, 0.0, what=f"{name} trajectory: crosses y_rel = 0 in {where}")
     else:
         v.check(case, r_sim[-1].imag, r_ref[-1].imag, 5.0,
-                what=f"{name} trajectory{' (open)' if name.startswith('closed') else ''}: y_rel/a at x_rel/a = {r_ref[-1].real:.3g} (reference), "
+                what=f"{name} trajectory{' (open)' if name.startswith('closed') else ''}: y_rel/a at x_rel/a = "
+                     f"{r_ref[-1].real:.3g} (reference), "
                      f"{r_sim[-1].real:.3g} (simulation)")
 
 
