@@ -355,3 +355,20 @@ def sound_speed_study(work, cfac=STUDY_CFAC, seeds=STUDY_SEEDS, tend=STUDY_TIME)
     name = "sound_speed.txt" if cfac == STUDY_CFAC else f"sound_speed_c{cfac:g}.txt"
     with open(os.path.join(results_dir(NAME), name), "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+def kinetic_study(work, cfac, seeds=STUDY_SEEDS, tend=STUDY_TIME):
+    """The disk's <V_x^2> and <omega^2> against equipartition, and D, at dx 0.2
+    and c = cfac v_th (the seeds pooled; at 60 v_th ~35 min each on one core),
+    without the T = 0 drag of sound_speed_study (at 60 v_th its 1.5 time units
+    do not settle); printed. The runs are sound_speed_study's."""
+    dx = 0.2
+    res = analyse([simulate(os.path.join(work, f"dx{dx:g}_c{cfac:g}_seed{seed}"), dx, tend, seed=seed, cfac=cfac)
+                   for seed in seeds])
+    ref = references(res["total_mass"])
+    print(f"brownian dx {dx:g}, c = {cfac:g} v_th, seeds {', '.join(map(str, seeds))} ({tend:g} each): "
+          f"<V_x^2>/MB - 1 = {100 * (res['v2'] / ref['v2'] - 1):+.2f} +- {100 * res['v2_se'] / ref['v2']:.2f} %, "
+          f"<omega^2>/equipartition - 1 = {100 * (res['w2'] / ref['w2'] - 1):+.2f} +- "
+          f"{100 * res['w2_se'] / ref['w2']:.2f} %, D = {res['D']:.5g} +- {100 * res['D_se'] / res['D']:.2f} %",
+          flush=True)
+    return res
