@@ -52,6 +52,8 @@ with open(os.path.join(work, "log.lammps.pid"), "w") as f:
     f.write("")
 lammps.run(script, work, dict(x=3))
 expect(runs() == 5, f"an empty pid file: {runs()} runs (5)")
+lammps.run(script, work, dict(x=3.0), reuse=True)
+expect(runs() == 5, f"an int and a float of the same value are one run: {runs()} runs (5)")
 
 # what the run depends on beyond its variables
 def data_file(text):

@@ -79,7 +79,8 @@ def run_key(script, variables, workdir):
     parts = [os.path.relpath(os.path.abspath(script), TOP), _digest(script),
              f"{os.path.realpath(binary)}:{stat.st_size}:{stat.st_mtime_ns}"]
     for name, value in variables.items():
-        parts += ["-var", name, str(value)]
+        number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        parts += ["-var", name, repr(float(value)) if number else str(value)]   # 60 and 60.0 are one value
         path = os.path.join(workdir, value) if isinstance(value, str) else ""
         if os.path.isfile(path):
             parts.append(f"({_digest(path)})")

@@ -110,7 +110,7 @@ def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid", cfac=CFAC
     variables = dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed,
                      extrapolate=extrapolate)
     if cfac != CFAC:                # the runs at CFAC were keyed without it
-        variables["cfac"] = float(cfac)     # 60 and 60.0 are one run (the reuse key is the text)
+        variables["cfac"] = cfac
     run(SCRIPT, work, variables, nprocs=nprocs, reuse=True)
     return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, dx, 2, math.pi))
 
