@@ -323,6 +323,14 @@ def plot_velocity_pdf(ax, series, xlabel):
 # at 15 v_th (the FAIL line of summary.txt). The same check at 30 v_th, where
 # the time step is the sound limit's (1.5 times the steps).
 STUDY_CFAC, STUDY_SEEDS, STUDY_TIME = 30.0, (2468, 1357), 600.0
+STUDY_DX = 0.2
+
+
+def study_runs(work, cfac, seeds, tend):
+    """The disk at dx STUDY_DX and c = cfac v_th, one run per seed (reused when
+    finished), analysed together."""
+    return analyse([simulate(os.path.join(work, f"dx{STUDY_DX:g}_c{cfac:g}_seed{seed}"), STUDY_DX, tend, seed=seed,
+                             cfac=cfac) for seed in seeds])
 
 
 def sound_speed_study(work, cfac=STUDY_CFAC, seeds=STUDY_SEEDS, tend=STUDY_TIME):
@@ -330,9 +338,8 @@ def sound_speed_study(work, cfac=STUDY_CFAC, seeds=STUDY_SEEDS, tend=STUDY_TIME)
     against kB T/(eta K_dx) with the T = 0 drag at the same c, beside the
     committed 15 v_th run (results/brownian.dat), written to
     results/sound_speed.txt (sound_speed_cC.txt for another cfac C than 30)"""
-    dx = 0.2
-    res = analyse([simulate(os.path.join(work, f"dx{dx:g}_c{cfac:g}_seed{seed}"), dx, tend, seed=seed, cfac=cfac)
-                   for seed in seeds])
+    dx = STUDY_DX
+    res = study_runs(work, cfac, seeds, tend)
     ref = references(res["total_mass"])
     D_einstein = einstein(os.path.join(work, f"dx{dx:g}_c{cfac:g}_drag"), dx, cfac=cfac)
     committed = np.loadtxt(os.path.join(results_dir(NAME), "brownian.dat"), ndmin=2)
@@ -362,9 +369,8 @@ def kinetic_study(work, cfac, seeds=STUDY_SEEDS, tend=STUDY_TIME):
     and c = cfac v_th (the seeds pooled; at 60 v_th ~35 min each on one core),
     without the T = 0 drag of sound_speed_study (at 60 v_th its 1.5 time units
     do not settle); printed. The runs are sound_speed_study's."""
-    dx = 0.2
-    res = analyse([simulate(os.path.join(work, f"dx{dx:g}_c{cfac:g}_seed{seed}"), dx, tend, seed=seed, cfac=cfac)
-                   for seed in seeds])
+    dx = STUDY_DX
+    res = study_runs(work, cfac, seeds, tend)
     ref = references(res["total_mass"])
     print(f"brownian dx {dx:g}, c = {cfac:g} v_th, seeds {', '.join(map(str, seeds))} ({tend:g} each): "
           f"<V_x^2>/MB - 1 = {100 * (res['v2'] / ref['v2'] - 1):+.2f} +- {100 * res['v2_se'] / ref['v2']:.2f} %, "
