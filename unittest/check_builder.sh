@@ -7,10 +7,12 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work"
 b="$top/tools/build_suspension"
 "$b" --dim 2 --box 8 8 --dx 0.1 --rc 0.45 --radius 1 --count 3 --walls --gap 0.2 --seed 3 \
   -o data.susp | sed 's/ETA/1.0/; s/SEED/7/; s/ C / 2.0 /' > in.susp
-# the same seed gives the same file
+# the same seed gives the same file, byte for byte wherever it is written (its
+# header names the output without its folder: run reuse keys digest data files)
+mkdir -p again
 "$b" --dim 2 --box 8 8 --dx 0.1 --rc 0.45 --radius 1 --count 3 --walls --gap 0.2 --seed 3 \
-  -o data.again > /dev/null
-cmp -s <(tail -n +2 data.susp) <(tail -n +2 data.again) || { echo "FAIL: not reproducible"; exit 1; }
+  -o "$work/again/data.susp" > /dev/null
+cmp -s data.susp again/data.susp || { echo "FAIL: not reproducible"; exit 1; }
 # run_snippet NAME STEPS: the printed snippet in.NAME, at rest, for STEPS steps
 run_snippet() {
   printf 'velocity       all set 0 0 0\ntimestep       0.0005\nrun            %s\n' "$2" >> "in.$1"

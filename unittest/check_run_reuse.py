@@ -1,6 +1,7 @@
 """sdpdtools.lammps.run(reuse=True): a finished run of the same input with the
 same variables is not run again; other variables, a different input or an
-unfinished log run it, and so do an edited input, a data file (named by a
+unfinished log run it (a variable passed with the input's index default is the
+run without it), and so do an edited input, a data file (named by a
 variable) whose content changed and a rebuilt lmp; a data file written again
 with the same content does not; a folder whose run is still active is refused.
 Arguments: tools folder, lmp binary, scratch folder.
@@ -30,6 +31,9 @@ def runs():
 lammps.run(script, work, dict(x=1), reuse=True)
 lammps.run(script, work, dict(x=1), reuse=True)
 expect(runs() == 1, f"same input and variables: {runs()} run(s) (1)")
+lammps.run(script, work, {}, reuse=True)
+lammps.run(script, work, dict(x="1"), reuse=True)
+expect(runs() == 1, f"x passed with the input's default, or not at all, is one run: {runs()} run(s) (1)")
 lammps.run(script, work, dict(x=2), reuse=True)
 expect(runs() == 2, f"another value: {runs()} runs (2)")
 lammps.run(script, work, dict(x=2))

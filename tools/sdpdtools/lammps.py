@@ -68,19 +68,40 @@ def _digest(path):
         return hashlib.sha1(f.read()).hexdigest()[:16]
 
 
+def _canonical(value):
+    """a variable's value as the key spells it: 60, 60.0 and "60" are one value"""
+    try:
+        return repr(float(value)) if not isinstance(value, bool) else str(value)
+    except (TypeError, ValueError):
+        return str(value)
+
+
+def index_defaults(script):
+    """The input's own values of its single-valued index variables
+    (variable NAME index VALUE): -var NAME VALUE does not change the run."""
+    defaults = {}
+    for line in open(script):
+        words = line.split("#", 1)[0].split()
+        if len(words) == 4 and words[0] == "variable" and words[2] == "index":
+            defaults[words[1]] = _canonical(words[3])
+    return defaults
+
+
 def run_key(script, variables, workdir):
     """What a run's result depends on: the input (path and text), the lmp
-    executable (path, size and time of its build), the variables, and the
-    content of every file a variable names (data files, relative to workdir
-    as LAMMPS reads them): a rebuilt lmp, an edited input or a regenerated data
-    file that differs is run again."""
+    executable (path, size and time of its build), the variables that differ
+    from the input's own defaults, and the content of every file a variable
+    names (data files, relative to workdir as LAMMPS reads them): a rebuilt
+    lmp, an edited input or a regenerated data file that differs is run again;
+    a variable passed with its default value is the run without it."""
     binary = lmp_binary()
     stat = os.stat(binary)
     parts = [os.path.relpath(os.path.abspath(script), TOP), _digest(script),
              f"{os.path.realpath(binary)}:{stat.st_size}:{stat.st_mtime_ns}"]
+    defaults = index_defaults(script)
     for name, value in variables.items():
-        number = isinstance(value, (int, float)) and not isinstance(value, bool)
-        parts += ["-var", name, repr(float(value)) if number else str(value)]   # 60 and 60.0 are one value
+        if defaults.get(name) != _canonical(value):
+            parts += ["-var", name, _canonical(value)]
         path = os.path.join(workdir, value) if isinstance(value, str) else ""
         if os.path.isfile(path):
             parts.append(f"({_digest(path)})")

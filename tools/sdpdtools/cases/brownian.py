@@ -104,10 +104,8 @@ def einstein(work, dx, thermal=False, cfac=CFAC, bpressure=BPRESSURE):
                    check=True, capture_output=True)
     g = 6.0 if thermal else 0.18
     extra = dict(T=KT, tend=100.0, nblk=40) if thermal else dict(tend=1.5)
-    if bpressure != BPRESSURE:
-        extra["bpressure"] = bpressure
     run(drag2d.SCRIPT, work, dict(data=data, L=L, dx=dx, g=g, eta=NU, c=sound_speed(dx, cfac=cfac), beta_max=BETA_MAX,
-                                  **extra), reuse=True)
+                                  bpressure=bpressure, **extra), reuse=True)
     if thermal:                             # the first 10 time units settle the flow
         return thermal_drag_diffusion(work, g, cell_mass(data, dx, 2, math.pi), settle=4)
     V, F_disk = read_rows(os.path.join(work, "drag.dat"))[-1][1:3]
@@ -125,13 +123,7 @@ def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid", cfac=CFAC
     atoms = data_atoms(data)
     tracer = next(int(w[0]) for w in atoms if w[2] == "2")
     variables = dict(data=data, dim=2, L=L, dx=dx, nu=NU, T=KT, tracer=tracer, tend=tend, seed=seed,
-                     extrapolate=extrapolate)
-    if cfac != CFAC:                # the runs at CFAC were keyed without it
-        variables["cfac"] = cfac
-    if bpressure != BPRESSURE:      # and those with the input's defaults without these
-        variables["bpressure"] = bpressure
-    if dtfactor != DTFACTOR:
-        variables["dtfactor"] = dtfactor
+                     extrapolate=extrapolate, cfac=cfac, bpressure=bpressure, dtfactor=dtfactor)
     run(SCRIPT, work, variables, nprocs=nprocs, reuse=True)
     return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, dx, 2, math.pi))
 

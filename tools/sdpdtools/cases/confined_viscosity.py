@@ -82,14 +82,14 @@ def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1,
                   bpressure="neumann"):
     """One run (reused when finished); pb and bpressure: the pair's background
     pressure (None: the input's 0) and boundary pressure"""
-    pair = ({} if pb is None else dict(pb=pb)) | ({} if bpressure == "neumann" else dict(bpressure=bpressure))
     tag = (f"n{count}_{mode}" + (f"{nsub}" if mode == "explicit" else "") + (f"_start{start}" if start else "")
-           + "".join(f"_{key}{value}" for key, value in pair.items()))
+           + (f"_pb{pb}" if pb is not None else "") + (f"_bpressure{bpressure}" if bpressure != "neumann" else ""))
     wd = os.path.join(work, tag)
     os.makedirs(wd, exist_ok=True)
     data = place(wd, count, lx, start)
     log = run(SCRIPT, wd, dict(data=data, mode=mode, nsub=nsub, tol=tol, nstrain=nstrain, skip=skip,
-                               Lx=lx, **pair), nprocs=nprocs, reuse=True)
+                               Lx=lx, bpressure=bpressure, **({} if pb is None else dict(pb=pb))),
+              nprocs=nprocs, reuse=True)
     rows = read_stress(os.path.join(wd, "stress.dat"))
     if not np.all(np.isfinite(rows[:, 2])):
         raise RuntimeError(f"{wd}: the wall stress is not finite (the run blew up)")

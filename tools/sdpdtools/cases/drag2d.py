@@ -54,8 +54,7 @@ def drag(work, C, beta_max, gap_particles, tend=None, shape="disk", bpressure="n
     tend = tend or settle_time(C, L)
     # body force for a mean velocity of about 0.01 (Re ~ 0.01, Ma ~ 0.01)
     g = 0.01 * REFERENCE[C] / (L * L - math.pi)
-    extra = {} if bpressure == "neumann" else dict(bpressure=bpressure)
-    run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=g, beta_max=beta_max, tend=tend, shape=shape, **extra))
+    run(SCRIPT, wd, dict(data=data, L=L, dx=dx, g=g, beta_max=beta_max, tend=tend, shape=shape, bpressure=bpressure))
     last = read_fix_ave_time(os.path.join(wd, "drag.dat"))[-1]
     V, F_disk = last[1], last[2]
     F = F_disk + g * 1.0 * math.pi    # plus the pressure-gradient force on the solid

@@ -93,13 +93,8 @@ def squeeze_run(work, box, centres, dx, s0, s1, nprocs=2, c=None, beta_max=BETA_
     c: another sound speed than the input's; dtfactor: the step as a fraction
     of the smaller stability limit; bpressure: the pair's boundary_pressure)."""
     at = [arg for centre in centres for arg in ("--at", *map(str, centre))]
-    variables = dict(lub="yes", s0=s0, s1=s1, beta_max=beta_max)
-    if c:
-        variables["c"] = c
-    if dtfactor != DTFACTOR:
-        variables["dtfactor"] = dtfactor
-    if bpressure != "neumann":
-        variables["bpressure"] = bpressure
+    variables = dict(lub="yes", s0=s0, s1=s1, beta_max=beta_max, dtfactor=dtfactor, bpressure=bpressure,
+                     **({"c": c} if c else {}))
     wd = (f"dx{dx:g}" + (f"_c{c:g}" if c else "") + (f"_beta{beta_max:g}" if beta_max != BETA_MAX else "")
           + (f"_dt{dtfactor:g}" if dtfactor != DTFACTOR else "") + (f"_{bpressure}" if bpressure != "neumann" else ""))
     return pushed_run(os.path.join(work, wd), "data.squeeze",
