@@ -84,3 +84,31 @@ TEST(FluidFraction, RoundAgainstDirectIntegration)
                 1e-5);
   }
 }
+
+// the table the pair keeps: the direct value to the rounding's ~1e-10, one
+// entry per distinct geometry (round-off in the lab-frame geometry, or a
+// plane's unused distance to its centre of curvature, makes no new entry), and
+// a value that depends on the key alone (the order of the lookups does not matter)
+TEST(FluidFraction, TableOfDistinctGeometries)
+{
+  for (int dim : {2, 3}) {
+    const SDPD::QuinticKernel k(0.9, dim);
+    SDPD::FluidFractionTable table;
+    const double a = 1.0, rcb = 0.65;
+    const double first = table.get(dim, 1, k, a, rcb, 0.0);
+    EXPECT_NEAR(first, SDPD::fluid_fraction(dim, k, a, rcb, 0.0), 1e-9) << dim;
+    EXPECT_EQ(table.get(dim, 1, k, a, rcb * (1.0 + 3e-15), 0.0), first) << dim;
+    EXPECT_EQ(table.get(dim, 1, k, a, rcb * (1.0 - 3e-15), 0.0), first) << dim;
+    const double wall = table.get(dim, 1, k, -1.0, 2.5, 0.3);
+    EXPECT_NEAR(wall, SDPD::fluid_fraction(dim, k, -1.0, 0.0, 0.3), 1e-9) << dim;
+    EXPECT_EQ(table.get(dim, 1, k, -1.0, 7.5, 0.3), wall) << dim;
+    EXPECT_EQ(table.size(), 2u) << dim;
+    // another kernel (a type with another h) is another entry
+    const SDPD::QuinticKernel k2(0.6, dim);
+    EXPECT_NEAR(table.get(dim, 2, k2, a, rcb, 0.0), SDPD::fluid_fraction(dim, k2, a, rcb, 0.0), 1e-9) << dim;
+    EXPECT_EQ(table.size(), 3u) << dim;
+    SDPD::FluidFractionTable other;
+    other.get(dim, 1, k, -1.0, 0.0, 0.3);
+    EXPECT_EQ(other.get(dim, 1, k, a, rcb * (1.0 + 3e-15), 0.0), first) << dim;
+  }
+}

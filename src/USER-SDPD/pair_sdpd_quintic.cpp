@@ -237,12 +237,12 @@ void PairSDPDQuintic::compute_density()
         const double wij = batch_w[jj];
         di += wij;
         if (newton_pair || j < nlocal) numdens[j] += wij;
-        if (hamiltonian) add_outside_density(i, j, wij);
         pj[npair] = j;
         pF[npair] = batch_F[jj];
         pir[npair] = batch_inv_r[jj];
         npair += batch_in[jj] != 0.0;
       }
+      if (hamiltonian) add_outside_density_row(i, batch_j.data(), batch_w.data(), nplain, jnum);
     } else {
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
@@ -343,7 +343,7 @@ void PairSDPDQuintic::build_solid_list()
    boundary_pressure hamiltonian: the fluid fraction alpha_b of each
    boundary particle's kernel (sdpd_fluid_fraction.h), owned and ghost; it
    depends only on the particle's place in its rigid solid, so it is
-   refreshed with the lists
+   refreshed with the lists, from the table of the values seen before
 ------------------------------------------------------------------------- */
 
 void PairSDPDQuintic::update_fluid_fractions()
@@ -357,8 +357,8 @@ void PairSDPDQuintic::update_fluid_fractions()
     const double *b = bdata[i];
     const double *c = b + SDPD::B_CURVE;
     const double rcb = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    fluidfrac[i] = SDPD::fluid_fraction(dim, kernel_row(type[i])[type[i]], b[SDPD::B_RADIUS], rcb,
-                                        b[SDPD::B_DEPTH]);
+    fluidfrac[i] = fluidfrac_table.get(dim, type[i], kernel_row(type[i])[type[i]], b[SDPD::B_RADIUS], rcb,
+                                       b[SDPD::B_DEPTH]);
   }
 }
 
@@ -382,6 +382,27 @@ void PairSDPDQuintic::add_outside_density(int i, int j, double w)
   if (SDPD::outside_solid(bdata[i], ji)) outsidedens[i] += w;
   const double ij[3] = {-ji[0], -ji[1], -ji[2]};
   if (j_owned && SDPD::outside_solid(bdata[j], ij)) outsidedens[j] += w;
+}
+
+/* add_outside_density for the row of i from the density pass's batch: js[jj]
+   and w[jj] (0 beyond the cutoff), fluid-boundary pairs from nplain on. A
+   fluid i gives its w to its boundary neighbours only; a boundary particle
+   takes all its fluid neighbours' and tests the other solids' (the plain
+   pairs) */
+void PairSDPDQuintic::add_outside_density_row(int i, const int *js, const double *w, int nplain, int n)
+{
+  if (solid[i] < 0) {
+    const bool newton_pair = force->newton_pair;
+    const int nlocal = atom->nlocal;
+    for (int jj = nplain; jj < n; jj++)
+      if (newton_pair || js[jj] < nlocal) outsidedens[js[jj]] += w[jj];
+    return;
+  }
+  double fluid = 0.0;
+  for (int jj = nplain; jj < n; jj++) fluid += w[jj];
+  outsidedens[i] += fluid;
+  for (int jj = 0; jj < nplain; jj++)
+    if (w[jj] != 0.0) add_outside_density(i, js[jj], w[jj]);
 }
 
 /* ----------------------------------------------------------------------
@@ -1039,6 +1060,7 @@ void PairSDPDQuintic::init_style()
   comm_forward = (isotropic ? 1 + SDPD::ISO_NCOEF : 1) + nham;
   ncomm_density_reverse = (isotropic ? 1 + SDPD::MOM_N : 1) + nham;
   comm_reverse = std::max(3, ncomm_density_reverse);
+  fluidfrac_table.clear();    // pair_coeff may have changed the kernels
 
   neighbor->add_request(this);
 

@@ -14,6 +14,7 @@ PairStyle(sdpd/quintic,PairSDPDQuintic);
 #define LMP_PAIR_SDPD_QUINTIC_H
 
 #include "pair.h"
+#include "sdpd_fluid_fraction.h"
 
 #include <cstdint>
 #include <vector>
@@ -118,6 +119,7 @@ class PairSDPDQuintic : public Pair {
   // boundary_pressure hamiltonian, per boundary particle (owned and ghost):
   double *outsidedens;       // sum of W_bj over fluid particles and other solids' j
   double *fluidfrac;         // alpha_b, its kernel's share outside its solid (sdpd_fluid_fraction.h)
+  SDPD::FluidFractionTable fluidfrac_table;    // the distinct alpha_b, kept across list builds
   double *bpterm;            // p~_b / d~_b^2 (update_boundary_pressure)
   static constexpr double ALPHA_MIN = 1e-3;    // below: no pressure term
   static constexpr double D_FLOOR = 0.5;       // d~_b >= D_FLOOR rho0/m
@@ -151,6 +153,7 @@ class PairSDPDQuintic : public Pair {
   void tally_internal_energy();
   void update_fluid_fractions();
   void add_outside_density(int i, int j, double w);
+  void add_outside_density_row(int i, const int *js, const double *w, int nplain, int n);
   void solid_pair_pterms(int i, int j, double dx, double dy, double dz, double &pti, double &ptj) const;
   void add_solid_pressure_force(int i, int j, double Fij, double dx, double dy, double dz,
                                 double &fxi, double &fyi, double &fzi);

@@ -24,6 +24,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <unordered_map>
 
 namespace SDPD {
 
@@ -81,6 +83,55 @@ inline double fluid_fraction(int dim, const QuinticKernel &kern, double a, doubl
   }
   return total;
 }
+
+// alpha_b depends only on a boundary particle's place in its rigid solid, so a
+// suspension has few distinct values (one per layer of a disk, one per depth
+// of a wall): they are kept here, keyed by the geometry rounded to QUANTUM of
+// the smoothing length and computed at the rounded values, so that a value
+// depends on its key alone (an atom and its ghost copies get the same one on
+// any rank; the rounding moves alpha by ~1e-10)
+class FluidFractionTable {
+ public:
+  static constexpr double QUANTUM = 1e-9;
+  static constexpr size_t MAX_SIZE = 1 << 16;    // general shapes: start over beyond this
+
+  // alpha_b as fluid_fraction(dim, kern, a, rcb, delta); kernel: an index
+  // that tells the kernels of a run apart
+  double get(int dim, int kernel, const QuinticKernel &kern, double a, double rcb, double delta)
+  {
+    const double unit = QUANTUM * kern.h;
+    const bool round = a > 0.0;    // rcb is used only by round surfaces, delta only by planes
+    const Key key{kernel, std::llround(a / unit), round ? std::llround(rcb / unit) : 0,
+                  round ? 0 : std::llround(delta / unit)};
+    const auto found = table.find(key);
+    if (found != table.end()) return found->second;
+    if (table.size() >= MAX_SIZE) table.clear();
+    const double alpha = fluid_fraction(dim, kern, key.a * unit, key.rcb * unit, key.delta * unit);
+    table.emplace(key, alpha);
+    return alpha;
+  }
+  void clear() { table.clear(); }
+  size_t size() const { return table.size(); }
+
+ private:
+  struct Key {
+    int kernel;
+    long long a, rcb, delta;
+    bool operator==(const Key &o) const
+    {
+      return kernel == o.kernel && a == o.a && rcb == o.rcb && delta == o.delta;
+    }
+  };
+  struct KeyHash {
+    size_t operator()(const Key &k) const
+    {
+      size_t h = std::hash<long long>()(k.a);
+      for (long long v : {k.rcb, k.delta, (long long) k.kernel}) h = h * 1000003u ^ std::hash<long long>()(v);
+      return h;
+    }
+  };
+  std::unordered_map<Key, double, KeyHash> table;
+};
 
 }    // namespace SDPD
 
