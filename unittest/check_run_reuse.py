@@ -3,7 +3,8 @@ same variables is not run again; other variables, a different input or an
 unfinished log run it (a variable passed with the input's index default is the
 run without it), and so do an edited input, a data file (named by a
 variable) whose content changed and a rebuilt lmp; a data file written again
-with the same content does not; a folder whose run is still active is refused.
+with the same content does not, nor does moving the run folder with its data
+file; a folder whose run is still active is refused.
 Arguments: tools folder, lmp binary, scratch folder.
 Prints "run_reuse: OK" when all hold."""
 import os
@@ -77,6 +78,16 @@ with open(script, "a") as f:
     f.write("# edited\n")
 lammps.run(script, work, dict(x=4, data="data.txt"), reuse=True)
 expect(runs() == 8, f"the input edited: {runs()} runs (8)")
+# the run folder moved with its data file (named by its absolute path): reused
+moved = work + "-moved"
+shutil.rmtree(moved, ignore_errors=True)
+shutil.copytree(work, moved)
+lammps.run(script, moved, dict(x=4, data=os.path.join(moved, "data.txt")), reuse=True)
+moved_runs = len(open(os.path.join(moved, "runs.txt")).read().splitlines())
+expect(moved_runs == 8, f"the run folder moved with its data file: {moved_runs} runs (8)")
+lammps.run(script, work, dict(x=4, data=os.path.join(work, "data.txt")), reuse=True)
+expect(runs() == 8, f"the data file by its absolute path: {runs()} runs (8)")
+shutil.rmtree(moved)
 rebuilt = os.path.join(work, "lmp")
 shutil.copy2(sys.argv[2], rebuilt)
 os.environ["SDPD_LMP"] = rebuilt

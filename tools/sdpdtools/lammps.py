@@ -90,21 +90,23 @@ def index_defaults(script):
 def run_key(script, variables, workdir):
     """What a run's result depends on: the input (path and text), the lmp
     executable (path, size and time of its build), the variables that differ
-    from the input's own defaults, and the content of every file a variable
-    names (data files, relative to workdir as LAMMPS reads them): a rebuilt
-    lmp, an edited input or a regenerated data file that differs is run again;
-    a variable passed with its default value is the run without it."""
+    from the input's own defaults, and every file a variable names (data
+    files, relative to workdir as LAMMPS reads them) by its content and its
+    place relative to workdir: a rebuilt lmp, an edited input or a regenerated
+    data file that differs is run again; a variable passed with its default
+    value is the run without it, and a run folder moved with its files keeps
+    its key."""
     binary = lmp_binary()
     stat = os.stat(binary)
     parts = [os.path.relpath(os.path.abspath(script), TOP), _digest(script),
              f"{os.path.realpath(binary)}:{stat.st_size}:{stat.st_mtime_ns}"]
     defaults = index_defaults(script)
     for name, value in variables.items():
-        if defaults.get(name) != _canonical(value):
-            parts += ["-var", name, _canonical(value)]
         path = os.path.join(workdir, value) if isinstance(value, str) else ""
-        if os.path.isfile(path):
-            parts.append(f"({_digest(path)})")
+        if os.path.isfile(path):     # by its place from the run folder: a moved folder keeps its key
+            parts += ["-var", name, os.path.relpath(path, workdir), f"({_digest(path)})"]
+        elif defaults.get(name) != _canonical(value):
+            parts += ["-var", name, _canonical(value)]
     return " ".join(parts)
 
 
