@@ -200,21 +200,21 @@ HELD_V, HELD_SETTLE = 1.5, 2
 THERMAL_DRAG_BLOCKS, EINSTEIN_BLOCKS = 14, 8
 
 
-def held_sphere_einstein(work, T, blocks, c=None, dtfactor=DT_FACTOR):
+def held_sphere_einstein(work, T, blocks, c=None, dtfactor=DT_FACTOR, bpressure="neumann"):
     """kB T/(eta K) and its standard error, K the drag of the sphere held fixed
     in the cell with the Brownian runs' pair settings, cap and time step
     (in.drag3d, flow driven by a body force g on the fluid; K = g M_total/<V>
     exactly, as the mean force balances g M_fluid), at temperature T: kB T = 1
     (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
     same model without noise; ~13 min for 8), blocks time units, reused when
-    finished. c and dtfactor (default: the runs' 15 v_th and time step) are for
-    sound_speed_study."""
+    finished. c, dtfactor (default: the runs' 15 v_th and time step) and
+    bpressure (the pair's boundary_pressure) are for sound_speed_study."""
     L_box, dx, data = drag3d.setup(work, C, PER_SIDE, "bcc")
     assert abs(L_box - L) < 1e-12 and abs(dx - DX) < 1e-9 * DX, "drag3d's cell differs from this case's"
     total_mass = cell_mass(data, DX, 3, SPHERE)
     g = HELD_V * NU * drag3d.reference(C) / total_mass
     run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=c or sound_speed(DX, dim=3),
-                                  T=T, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=dtfactor,
+                                  T=T, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=dtfactor, bpressure=bpressure,
                                   tend=float(blocks), nblk=blocks), reuse=True)
     return thermal_drag_diffusion(work, g, total_mass, HELD_SETTLE)
 
@@ -345,22 +345,25 @@ SOUND_FACTORS = (1.0, 2.0, 3.0, 4.0)
 SOUND_MAX_DT_FACTOR = 1.0
 
 
-def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT)):
+def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpressure="neumann",
+                      out="sound_speed.txt"):
     """K/K_ZH of the held sphere at T = 0 and kB T = 1 for c = factor x 15 v_th
     (held_sphere_einstein; ~45 min per factor on one core at the runs' step),
-    written to results/sound_speed.txt; kB T = 1 only for factors up to 3 (a
-    factor 3 or 4 takes 13-19 min at T = 0, 3 at kB T = 1 35 min)"""
+    written to results/OUT; kB T = 1 only for factors up to 3 (a factor 3 or 4
+    takes 13-19 min at T = 0, 3 at kB T = 1 35 min). With bpressure
+    hamiltonian and out boundary_pressure.txt: the other boundary pressure."""
     c0 = sound_speed(DX, dim=3)
     h = 1.33 * DX
     dt_visc = 0.125 * h * h / NU
     dt_runs = DT_FACTOR * min(dt_visc, 0.25 * h / c0)
     K_ZH = drag3d.reference(C)
     lines = ["# brownian3d: the drag K = F/(eta V) of the sphere held fixed in the cell of the Brownian runs "
-             "(held_sphere_einstein: pb 0, beta_max 3, nu 20, a/dx 5.04),",
+             f"(held_sphere_einstein: pb 0, beta_max 3, nu 20, a/dx 5.04, boundary_pressure {bpressure}),",
              f"# at the runs' time step {dt_runs:.4g} or the sound limit 0.25 h/c if smaller; "
              f"K_ZH = {K_ZH:.2f} (Zick & Homsy).",
-             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d; "
-             "brownian3d.sound_speed_study('W')\" (PYTHONPATH=tools)",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d; brownian3d.sound_speed_study('W'"
+             + ("" if out == "sound_speed.txt" else f", {tuple(factors)}, bpressure='{bpressure}', out='{out}'")
+             + ")\" (PYTHONPATH=tools)",
              "# c/v_th  c       dt        kB T  K       +-     K/K_ZH"]
     for factor in factors:
         c = factor * c0
@@ -370,10 +373,11 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT)):
             if T > 0 and factor > 3:
                 continue
             blocks = THERMAL_DRAG_BLOCKS if T > 0 else EINSTEIN_BLOCKS
-            D, se = held_sphere_einstein(os.path.join(work, f"c{factor:g}_T{T:g}"), T, blocks, c=c, dtfactor=dtfactor)
+            wd = os.path.join(work, f"c{factor:g}_T{T:g}" + ("" if bpressure == "neumann" else f"_{bpressure}"))
+            D, se = held_sphere_einstein(wd, T, blocks, c=c, dtfactor=dtfactor, bpressure=bpressure)
             K = KT / (NU * D)
             lines.append(f"{15 * factor:<7g} {c:<7.1f} {dtfactor * limit:<9.4g} {T:<5g} {K:<7.2f} {K * se / D:<6.2f} "
                          f"{K / K_ZH:.3f}")
             print(lines[-1], flush=True)
-    with open(os.path.join(results_dir(NAME), "sound_speed.txt"), "w") as f:
+    with open(os.path.join(results_dir(NAME), out), "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -142,7 +142,7 @@ def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, n
                     "--at", str(x1), str(y1), "--at", str(x2), str(y2), "-o", data],
                    check=True, capture_output=True)
     run(SCRIPT, wd, dict(data=data, L=box, dx=dx, gammadot=gammadot, nstrain=nstrain, hdx=hdx, **pair_vars),
-        nprocs=nprocs)
+        nprocs=nprocs, reuse=True)
     return read_centres(os.path.join(wd, "centres.dat"))
 
 
@@ -236,6 +236,17 @@ def read_committed(name):
     return rows[:, 0], rows[:, 1] + 1j * rows[:, 2]
 
 
+def full_cases():
+    """The runs of the full case: (name, simulate's settings, label)"""
+    cases = [(name, dict(offset=o, nstrain=n, box=20.0, **SETUP), "dx = 0.2, box 20")
+             for name, (o, n) in TRAJECTORIES.items()]
+    cases += [(f"closed_dx{dx:g}_box12", dict(BOX12, dx=dx, **SETUP), f"dx = {dx:g}, box 12") for dx in (0.2, 0.1)]
+    offset, nstrain = TRAJECTORIES["closed"]
+    cases.append(("closed_box40", dict(offset=offset, nstrain=nstrain, box=40.0, tag="_box40", **SETUP),
+                  "dx = 0.2, box 40"))
+    return cases
+
+
 def full(work, v, runs=None, committed=False):
     """runs: optional {name: centres.dat} of finished runs with these parameters
     (name = closed, open, closed_dx0.2_box12, closed_dx0.1_box12, closed_box40)
@@ -248,14 +259,8 @@ def full(work, v, runs=None, committed=False):
     runs = runs or {}
     out_dir = results_dir(NAME)
     fig, (ax, zoom) = plt.subplots(2, 1, figsize=(7.5, 9.0))
-    cases = [(name, dict(offset=o, nstrain=n, box=20.0, **SETUP), "dx = 0.2, box 20")
-             for name, (o, n) in TRAJECTORIES.items()]
-    cases += [(f"closed_dx{dx:g}_box12", dict(BOX12, dx=dx, **SETUP), f"dx = {dx:g}, box 12") for dx in (0.2, 0.1)]
-    offset, nstrain = TRAJECTORIES["closed"]
-    cases.append(("closed_box40", dict(offset=offset, nstrain=nstrain, box=40.0, tag="_box40", **SETUP),
-                  "dx = 0.2, box 40"))
     os.makedirs(work, exist_ok=True)    # the confined references' cache
-    for name, kw, label in cases:
+    for name, kw, label in full_cases():
         if name in runs:
             strain, r_sim = read_centres(runs[name])
         elif committed:
@@ -288,3 +293,45 @@ def full(work, v, runs=None, committed=False):
     zoom.set_ylim(-1.0, 1.2)
     zoom.set_title("the turn (lines: Stokes in each run's channel, colour of the run)", fontsize=8)
     save_png(fig, os.path.join(out_dir, "two_disks.png"))
+
+
+def boundary_pressure_study(work, finished=None):
+    """results/boundary_pressure.txt: the full case's runs (SETUP: relax 8, pb
+    auto) with boundary_pressure hamiltonian against the committed ones
+    (neumann, results/NAME.dat), both against Stokes flow in the same channel:
+    the path distance and crossing of full()'s checks. ~3 h on one core (the
+    40-box ~80 min); finished: {name: centres.dat} of hamiltonian runs already
+    made, else they are run in work (and reused there)."""
+    finished = finished or {}
+    lines = ["# two_disks (M1): the full case's runs (SETUP: relax 8, pb auto, s_c = r_c/2) with the pair's "
+             "boundary_pressure; neumann = the committed runs (results/*.dat),",
+             "# hamiltonian = the same settings with boundary_pressure hamiltonian. path: largest distance from "
+             "Stokes flow in the same channel (a; limit 0.1);",
+             "# then the crossing of y_rel = 0, x_rel (a) and strain, simulation / Stokes, or the final y_rel if "
+             "either stays open (limits 5 %)",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
+             "two_disks.boundary_pressure_study('W')\" (PYTHONPATH=tools)",
+             "# case                 boundary_pressure  path    crossing or final y_rel (simulation / Stokes)"]
+    os.makedirs(work, exist_ok=True)
+    for name, kw, label in full_cases():
+        for bpressure in ("neumann", "hamiltonian"):
+            if bpressure == "neumann":
+                strain, r_sim = read_committed(name)
+            elif name in finished:
+                strain, r_sim = read_centres(finished[name])
+            else:
+                strain, r_sim = simulate(work, name.split("_")[0], **dict(kw, tag=kw.get("tag", "") + "_hamiltonian",
+                                                                          bpressure=bpressure))
+            r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
+            (s_sim, x_sim), (s_ref, x_ref) = crossing(strain, r_sim), crossing(strain, r_ref)
+            if s_sim is not None and s_ref is not None:
+                where = (f"x_rel {x_sim:.3f} / {x_ref:.3f} ({100 * (x_sim / x_ref - 1):+.1f} %), "
+                         f"strain {s_sim:.2f} / {s_ref:.2f} ({100 * (s_sim / s_ref - 1):+.1f} %)")
+            else:
+                where = (f"{'open' if s_sim is None else 'closes'} / {'open' if s_ref is None else 'closes'}; "
+                         f"final y_rel {r_sim[-1].imag:.3f} / {r_ref[-1].imag:.3f} "
+                         f"({100 * (r_sim[-1].imag / r_ref[-1].imag - 1):+.1f} %)")
+            lines.append(f"{name:<20s} {bpressure:<18s} {path_distance(r_sim, r_ref):<7.3f} {where}")
+            print(lines[-1], flush=True)
+    with open(os.path.join(results_dir(NAME), "boundary_pressure.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
