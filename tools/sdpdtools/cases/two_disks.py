@@ -96,6 +96,15 @@ final y_rel 0.319 -> 0.426 a against Stokes' 0.444 (-28 % -> -4.1 %, PASS at
 dx 0.1), path 0.139 / 0.141 a; 20-box: open trajectory path 0.1005 a, final
 y_rel +7 %; closed start stays open at 0.15-0.2 a where Stokes crawls across.
 
+Session 27 (boundary_pressure_study, results/boundary_pressure.txt): the five
+runs with the pair's energy-conserving boundary_pressure hamiltonian (same
+SETUP) against the committed neumann ones. Better only in the 12-box at dx 0.2
+(path 0.074 a, final y_rel +1.1 %, against 0.139 a and -28 %); worse elsewhere:
+12-box at dx 0.1 0.535 a and +16 % (neumann 0.141 a, -4.1 %), 40-box path
+0.226 a, crossing at x_rel +7.5 % and strain +34 % (neumann 0.121 a, +2.9 %,
++32.5 %), 20-box closed 1.15 a (0.36 a), open 0.156 a (0.100 a). The case
+stays with neumann; the slow turn (strain +33 %) is not the boundary pressure.
+
 Checks (against the confined reference): the closed orbit crosses the line of
 the walls' motion (y_rel = 0) at the reference's x_rel, and the strain of the
 crossing; the open trajectory leaves with the reference's final offset y_rel
@@ -329,8 +338,8 @@ def boundary_pressure_study(work, finished=None):
                          f"strain {s_sim:.2f} / {s_ref:.2f} ({100 * (s_sim / s_ref - 1):+.1f} %)")
             else:
                 where = (f"{'open' if s_sim is None else 'closes'} / {'open' if s_ref is None else 'closes'}; "
-                         f"final y_rel {r_sim[-1].imag:.3f} / {r_ref[-1].imag:.3f} "
-                         f"({100 * (r_sim[-1].imag / r_ref[-1].imag - 1):+.1f} %)")
+                         f"final y_rel {r_sim[-1].imag:.3f} / {r_ref[-1].imag:.3f}"
+                         + (f" ({100 * (r_sim[-1].imag / r_ref[-1].imag - 1):+.1f} %)" if s_sim == s_ref else ""))
             lines.append(f"{name:<20s} {bpressure:<18s} {path_distance(r_sim, r_ref):<7.3f} {where}")
             print(lines[-1], flush=True)
     with open(os.path.join(results_dir(NAME), "boundary_pressure.txt"), "w") as f:
