@@ -117,7 +117,7 @@ import subprocess
 import numpy as np
 
 from ..lammps import TOP, run, read_rows
-from ..report import results_dir, save_png
+from ..report import Verdicts, results_dir, save_png
 from .. import stokes2d, stokes_channel
 
 NAME = "two_disks"
@@ -310,18 +310,17 @@ def boundary_pressure_study(work, finished=None):
     (neumann, results/NAME.dat), both against Stokes flow in the same channel:
     the path distance and crossing of full()'s checks. ~3 h on one core (the
     40-box ~80 min); finished: {name: centres.dat} of hamiltonian runs already
-    made, else they are run in work (and reused there)."""
+    made, else they are run in work (and reused there). The lines are
+    full()'s check lines (compare), so both report alike."""
     finished = finished or {}
     lines = ["# two_disks (M1): the full case's runs (SETUP: relax 8, pb auto, s_c = r_c/2) with the pair's "
              "boundary_pressure; neumann = the committed runs (results/*.dat),",
-             "# hamiltonian = the same settings with boundary_pressure hamiltonian. path: largest distance from "
-             "Stokes flow in the same channel (a; limit 0.1);",
-             "# then the crossing of y_rel = 0, x_rel (a) and strain, simulation / Stokes, or the final y_rel if "
-             "either stays open (limits 5 %)",
+             "# hamiltonian = the same settings with boundary_pressure hamiltonian; full()'s checks of each "
+             "against Stokes flow in the same channel (information: the case's checks are neumann's)",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
-             "two_disks.boundary_pressure_study('W')\" (PYTHONPATH=tools)",
-             "# case                 boundary_pressure  path    crossing or final y_rel (simulation / Stokes)"]
+             "two_disks.boundary_pressure_study('W')\" (PYTHONPATH=tools)"]
     os.makedirs(work, exist_ok=True)
+    v = Verdicts()
     for name, kw, label in full_cases():
         for bpressure in ("neumann", "hamiltonian"):
             if bpressure == "neumann":
@@ -332,15 +331,6 @@ def boundary_pressure_study(work, finished=None):
                 strain, r_sim = simulate(work, name.split("_")[0], **dict(kw, tag=kw.get("tag", "") + "_hamiltonian",
                                                                           bpressure=bpressure))
             r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
-            (s_sim, x_sim), (s_ref, x_ref) = crossing(strain, r_sim), crossing(strain, r_ref)
-            if s_sim is not None and s_ref is not None:
-                where = (f"x_rel {x_sim:.3f} / {x_ref:.3f} ({100 * (x_sim / x_ref - 1):+.1f} %), "
-                         f"strain {s_sim:.2f} / {s_ref:.2f} ({100 * (s_sim / s_ref - 1):+.1f} %)")
-            else:
-                where = (f"{'open' if s_sim is None else 'closes'} / {'open' if s_ref is None else 'closes'}; "
-                         f"final y_rel {r_sim[-1].imag:.3f} / {r_ref[-1].imag:.3f}"
-                         + (f" ({100 * (r_sim[-1].imag / r_ref[-1].imag - 1):+.1f} %)" if s_sim == s_ref else ""))
-            lines.append(f"{name:<20s} {bpressure:<18s} {path_distance(r_sim, r_ref):<7.3f} {where}")
-            print(lines[-1], flush=True)
+            compare(v, f"{NAME} {bpressure}", name, strain, r_sim, r_ref)
     with open(os.path.join(results_dir(NAME), "boundary_pressure.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write("\n".join(lines + v.lines) + "\n")
