@@ -600,6 +600,12 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
   const int *const pj = pair_j.data();
   const double *const pF = pair_F.data();
   const double *const pir = pair_inv_r.data();
+  // the per-atom arrays in locals: the stores into f could alias the members,
+  // which the compiler would otherwise reload for every pair
+  const int *const solid = this->solid;
+  const double *const *const bdata = this->bdata;
+  const double *const pressure = this->pressure, *const pterm = this->pterm;
+  const double *const invd2 = this->invd2, *const bpterm = this->bpterm;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -610,25 +616,41 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
     const int nplain = SOLIDS ? pair_fb[ii] - first : npairs;    // then fluid-boundary pairs
 
     // their no-slip factor beta in one vectorised batch (a square root and a
-    // division per pair, most of their extra cost)
+    // division per pair), and their relative velocity v_i - v_j with the
+    // boundary particle's no-slip velocity; in loops of their own, which
+    // compile to far fewer register spills than inside the force loop
     if (SOLIDS) {
       const int nfb = npairs - nplain;
-      if ((int) fb_beta.size() < nfb)
+      if ((int) fb_beta.size() < nfb) {
         for (auto *scratch : {&fb_a, &fb_g1, &fb_g2, &fb_beta}) scratch->resize(nfb);
-      const double sgn = solid[i] < 0 ? 1.0 : -1.0;
+        for (auto *scratch : {&fb_slip, &fb_shift, &fb_dv}) scratch->resize(3 * size_t(nfb));
+      }
+      const bool i_fluid = solid[i] < 0;
+      const double sgn = i_fluid ? 1.0 : -1.0;
+      double *const slip = fb_slip.data(), *const shift = fb_shift.data();
       for (int k = 0; k < nfb; k++) {
         const int j = pj[first + nplain + k];
+        const int fl = i_fluid ? i : j, bd = i_fluid ? j : i;
         const double del_fb[3] = {sgn * (xi - x[j][0]), sgn * (yi - x[j][1]), sgn * (zi - x[j][2])};
         double g[3];
-        SDPD::noslip_geometry(del_fb, bdata[solid[i] < 0 ? j : i], g);
+        SDPD::noslip_geometry(del_fb, bdata[bd], g);
         fb_a[k] = g[0];
         fb_g1[k] = g[1];
         fb_g2[k] = g[2];
+        SDPD::noslip_velocity_parts(del_fb, bdata[bd], v[fl], slip + 3 * k, shift + 3 * k, mode);
       }
       SDPD::noslip_beta_batch(fb_a.data(), fb_g1.data(), fb_g2.data(), nfb, beta_max,
                               fb_beta.data());
+      double *const dv = fb_dv.data();
+      for (int k = 0; k < nfb; k++)
+        for (int d = 0; d < 3; d++)
+          dv[3 * k + d] = sgn * (fb_beta[k] * slip[3 * k + d] + shift[3 * k + d]);
     }
+    const double *const beta_fb = fb_beta.data(), *const dv_fb = fb_dv.data();    // after their resize
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+    // the rare pairs of two solids sum apart, so that fxi.. never escape to
+    // memory (a store and reload in every pair's dependency chain)
+    double fsolid[3] = {0.0, 0.0, 0.0};
 
     // form B at T > 0: draw the Gaussians of all pairs of i in one vectorised
     // batch, separate from the force arithmetic
@@ -656,7 +678,7 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
       // one solid unless the box changes
       if (SOLIDS && solid[i] >= 0 && solid[j] >= 0 && (!bb_pairs || solid[i] == solid[j])) {
         if (hamiltonian && solid[i] != solid[j])
-          add_solid_pressure_force(i, j, pF[first + jj], dx, dy, dz, fxi, fyi, fzi);
+          add_solid_pressure_force(i, j, pF[first + jj], dx, dy, dz, fsolid);
         continue;
       }
 
@@ -672,16 +694,11 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
         // fluid-boundary pair: no-slip velocity of the boundary particle and
         // Neumann pressure p_b = p_f
         const bool i_fluid = solid[i] < 0;
-        const int fl = i_fluid ? i : j, bd = i_fluid ? j : i;
-        const double sgn = i_fluid ? 1.0 : -1.0;
-        const double del_fb[3] = {sgn * dx, sgn * dy, sgn * dz};
-        double dv[3];
-        const double beta = fb_beta[jj - nplain];
-        SDPD::noslip_velocity(del_fb, bdata[bd], v[fl], beta, dv, mode);
-        if (THERMAL) noise_scale = std::sqrt(beta);
-        dvx = sgn * dv[0];
-        dvy = sgn * dv[1];
-        dvz = sgn * dv[2];
+        const int fl = i_fluid ? i : j, k = jj - nplain;
+        if (THERMAL) noise_scale = std::sqrt(beta_fb[k]);
+        dvx = dv_fb[3 * k];
+        dvy = dv_fb[3 * k + 1];
+        dvz = dv_fb[3 * k + 2];
         if (hamiltonian) {
           pt_i = i_fluid ? pti : bpterm[i];
           pt_j = i_fluid ? bpterm[j] : pterm[j];
@@ -738,9 +755,9 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
         else ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
       }
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
+    f[i][0] += fxi + fsolid[0];
+    f[i][1] += fyi + fsolid[1];
+    f[i][2] += fzi + fsolid[2];
   }
 }
 
@@ -754,15 +771,15 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
 ------------------------------------------------------------------------- */
 
 void PairSDPDQuintic::add_solid_pressure_force(int i, int j, double Fij, double dx, double dy,
-                                               double dz, double &fxi, double &fyi, double &fzi)
+                                               double dz, double fi[3])
 {
   double pti, ptj;
   solid_pair_pterms(i, j, dx, dy, dz, pti, ptj);
   const double fpair = SDPD::PairForce::conservative(Fij, pti, ptj);
   const int nlocal = atom->nlocal;
-  fxi += fpair * dx;
-  fyi += fpair * dy;
-  fzi += fpair * dz;
+  fi[0] += fpair * dx;
+  fi[1] += fpair * dy;
+  fi[2] += fpair * dz;
   if (force->newton_pair || j < nlocal) {
     double *const *const f = atom->f;
     f[j][0] -= fpair * dx;

@@ -129,8 +129,9 @@ class PairSDPDQuintic : public Pair {
   std::vector<double> batch_rsq, batch_w, batch_F, batch_inv_r, batch_in;
 
   // per-i scratch of the force pass with solids: the fluid-boundary pairs'
-  // geometry (sdpd_boundary.h) and no-slip factor beta
-  std::vector<double> fb_a, fb_g1, fb_g2, fb_beta;
+  // geometry (sdpd_boundary.h), no-slip factor beta, the two parts of their
+  // relative velocity and that velocity (x, y, z per pair)
+  std::vector<double> fb_a, fb_g1, fb_g2, fb_beta, fb_slip, fb_shift, fb_dv;
 
   // per-i scratch of the thermal form-B loop
   std::vector<tagint> pair_tag;
@@ -156,7 +157,7 @@ class PairSDPDQuintic : public Pair {
   void add_outside_density_row(int i, const int *js, const double *w, int nplain, int n);
   void solid_pair_pterms(int i, int j, double dx, double dy, double dz, double &pti, double &ptj) const;
   void add_solid_pressure_force(int i, int j, double Fij, double dx, double dy, double dz,
-                                double &fxi, double &fyi, double &fzi);
+                                double fi[3]);
   void update_boundary_pressure(int nall);
   double boundary_density(int i, double m) const;
   template <int FORM, int THERMAL, int SOLIDS, int ISO> void compute_forces();

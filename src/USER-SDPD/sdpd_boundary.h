@@ -90,44 +90,55 @@ SDPD_CLONES inline void noslip_beta_batch(const double *__restrict a, const doub
   for (int m = 0; m < n; ++m) beta[m] = noslip_beta(a[m], g1[m], g2[m], beta_max);
 }
 
-// 3. v_f - v_b for a fluid particle f and a boundary particle b with the
-//    pair's beta (see Extrapolation).
+// 3. v_f - v_b = beta slip + shift for a fluid particle f and a boundary
+//    particle b (see Extrapolation), in two parts that do not depend on beta,
+//    so that the pair style reads b's record once, in its geometry loop:
+//    SURFACE: slip = v_f - u(s), shift = 0;
+//    RIGID: slip = v_f - u(r_f), shift = u(r_f) - u(r_b) = Omega x (r_f - r_b).
+inline void noslip_velocity_parts(const double del_fb[3], const double *b, const double vf[3],
+                                  double slip[3], double shift[3],
+                                  Extrapolation mode = EXTRAPOLATE_RIGID)
+{
+  const double *V = b + B_VEL, *W = b + B_OMEGA;
+  auto cross_omega = [W](const double arm[3], double out[3]) {    // Omega x arm
+    out[0] = W[1] * arm[2] - W[2] * arm[1];
+    out[1] = W[2] * arm[0] - W[0] * arm[2];
+    out[2] = W[0] * arm[1] - W[1] * arm[0];
+  };
+  // the arm from R of the point whose rigid velocity is the reference: s or r_f
+  double arm[3];
+  if (mode == EXTRAPOLATE_SURFACE && b[B_RADIUS] > 0.0) {
+    // s - R = (C - R) + a (r_f - C)/|r_f - C| on a circle/sphere
+    const double *c = b + B_CURVE;
+    const double relc[3] = {del_fb[0] - c[0], del_fb[1] - c[1], del_fb[2] - c[2]};
+    const double dist = std::sqrt(relc[0] * relc[0] + relc[1] * relc[1] + relc[2] * relc[2]);
+    const double scale = dist > 0.0 ? b[B_RADIUS] / dist : 0.0;
+    for (int d = 0; d < 3; d++) arm[d] = c[d] - b[B_CENTER + d] + scale * relc[d];
+  } else {
+    for (int d = 0; d < 3; d++) arm[d] = del_fb[d] - b[B_CENTER + d];    // r_f - R
+    if (mode == EXTRAPOLATE_SURFACE) {
+      // s - R = (r_f - R) - d_f n on a plane
+      const double *n = b + B_NORMAL;
+      const double df = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - b[B_DEPTH];
+      for (int d = 0; d < 3; d++) arm[d] -= df * n[d];
+    }
+  }
+  double w_arm[3];
+  cross_omega(arm, w_arm);
+  for (int d = 0; d < 3; d++) slip[d] = vf[d] - V[d] - w_arm[d];
+  if (mode == EXTRAPOLATE_SURFACE)
+    shift[0] = shift[1] = shift[2] = 0.0;
+  else
+    cross_omega(del_fb, shift);
+}
+
+// the same combined for the pair's beta: v_f - v_b into out
 inline void noslip_velocity(const double del_fb[3], const double *b, const double vf[3],
                             double beta, double out[3], Extrapolation mode = EXTRAPOLATE_RIGID)
 {
-  const double rel[3] = {del_fb[0] - b[B_CENTER], del_fb[1] - b[B_CENTER + 1],
-                         del_fb[2] - b[B_CENTER + 2]};    // r_f - R
-  const double *V = b + B_VEL, *W = b + B_OMEGA;
-  // the rigid velocity u(R + arm) of the solid
-  auto rigid_velocity = [V, W](const double arm[3], double u[3]) {
-    u[0] = V[0] + W[1] * arm[2] - W[2] * arm[1];
-    u[1] = V[1] + W[2] * arm[0] - W[0] * arm[2];
-    u[2] = V[2] + W[0] * arm[1] - W[1] * arm[0];
-  };
-  if (mode == EXTRAPOLATE_SURFACE) {
-    // s - R = (r_f - R) - d_f n: (C - R) + a (r_f - C)/|r_f - C| on a circle/sphere
-    double sR[3];
-    if (b[B_RADIUS] > 0.0) {
-      const double *c = b + B_CURVE;
-      const double relc[3] = {del_fb[0] - c[0], del_fb[1] - c[1], del_fb[2] - c[2]};
-      const double dist = std::sqrt(relc[0] * relc[0] + relc[1] * relc[1] + relc[2] * relc[2]);
-      const double scale = dist > 0.0 ? b[B_RADIUS] / dist : 0.0;
-      for (int d = 0; d < 3; d++) sR[d] = c[d] - b[B_CENTER + d] + scale * relc[d];
-    } else {
-      const double *n = b + B_NORMAL;
-      const double df = del_fb[0] * n[0] + del_fb[1] * n[1] + del_fb[2] * n[2] - b[B_DEPTH];
-      for (int d = 0; d < 3; d++) sR[d] = rel[d] - df * n[d];
-    }
-    double vs[3];
-    rigid_velocity(sR, vs);
-    for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - vs[d]);
-  } else {
-    const double bR[3] = {-b[B_CENTER], -b[B_CENTER + 1], -b[B_CENTER + 2]};    // r_b - R
-    double uf[3], ub[3];
-    rigid_velocity(rel, uf);
-    rigid_velocity(bR, ub);
-    for (int d = 0; d < 3; d++) out[d] = beta * (vf[d] - uf[d]) + uf[d] - ub[d];
-  }
+  double slip[3], shift[3];
+  noslip_velocity_parts(del_fb, b, vf, slip, shift, mode);
+  for (int d = 0; d < 3; d++) out[d] = beta * slip[d] + shift[d];
 }
 
 // Whether the point at r_b + rel is outside the solid of boundary particle b,
