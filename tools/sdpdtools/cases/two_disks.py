@@ -12,98 +12,27 @@ units.
 Simulation (reduced from validation.md's 40 x 40 box for this machine):
 20 x 20 box, walls at y = 0, 20 moving at -+1.0575 (the same shear rate
 0.10575), eta = 8.46, c = 50 (Re = 0.0125), dx = 0.2, lubricate/split on
-with the M2 repulsion (negligible at these gaps). dx = 0.1 is not run (16x the
-cost). The walls (10 a from the centre) and the periodic images (20 a) are
+with the M2 repulsion (negligible at these gaps). dx = 0.1 runs in a 12 x 12
+box (BOX12). The walls (10 a from the centre) and the periodic images (20 a) are
 not in the reference.
 
-Measured (session 4, results/; FAIL): qualitatively right - the closed orbit
-closes, the open trajectory passes by nearly fore-aft symmetrically - but the
-simulated paths hug the other disk: the closed orbit crosses y_rel = 0 at
-x_rel = 2.51 a (dx = 0.2) and 2.58 a (dx = 0.1) instead of 2.89 a, 8 % / 6 %
-later; the open one comes to a gap of 0.19 a instead of 0.27 a; paths up to
-0.36 a (dx 0.2) and 0.30 a (dx 0.1) from Stokes'. Not the walls: the closed
-orbit in boxes of 10, 20 and 40 (4x shear rate, 4 strains) differs by <= 0.05 a
-at 20 vs 40. Lubrication decides it: without fix lubricate/split the orbit is
-wider than Stokes' (x_rel 2.72 instead of 2.36 a after 3 strains, s_c = h/2
-alike), with the default s_c = r_c/2 it is narrower (2.15 a); beta_max 10
-makes it narrower still (2.08 a). The open trajectory's start (gap 4 a) already
-drifts from Stokes': a 20-wide box is small for 2D's 1/r disturbances (the spec
-asks for 40 x 40).
-
-Session 7, with the pair's extrapolate rigid (now the default; it fixes the
-torque on a spinning disk): at dx = 0.2 the closed orbit crosses y_rel = 0 at
-x_rel = 2.83 a (-2.1 %, PASS; was 2.51) and keeps within 0.156 a of Stokes'
-path (was 0.356), but reaches the crossing at strain 8.43 instead of 7.18
-(+17.5 %; was +7.9 %): closer in shape, slower along the orbit (free disks
-also turn 2-3 % slowly in sheared fluid, see
-examples/validation/torque2d/results/free_disk.txt; session 9 traced that to
-form B's anisotropic viscosity on the sheared T = 0 fluid lattice and to
-resolution, both smaller at h = 2 dx and finer dx; not rerun here). The open trajectory
-ends at y_rel = 1.03 a (+20 %, was +9.7 %), 0.262 a from Stokes'. dx = 0.1 (12 x
-12 box): x_rel 2.55 a (-11.7 %), strain 7.46 (+3.9 %), path 0.322 a: the
-finer run does not confirm the dx = 0.2 improvement - the 12-wide box (vs 20)
-may matter more than thought. ~65 min for the three runs on one core.
-
-Session 10 (results/held_disks.txt, results/variants.txt): two artifacts of
-the start and of the pressure level, not of the hydrodynamics, were in all the
-runs above. (1) With pb 0 the fluid's mean pressure is about -8, and it acts
-unbalanced on disks closer than ~dx (no fluid particle in the gap): two disks
-held at a gap of 0.1 a repel each other with a force of ~5 (5 eta gammadot a).
-(2) The data file's lattice pulls disks 0.1 a apart together with up to ~120
-during the first few time units. The full runs now relax the fluid around the
-held disks for 8 time units at rest and use pb auto (SETUP): the closed orbit
-then follows Stokes' to within 0.09 a in |r| up to strain 5.5 (pb 0 without
-relax: up to 0.19 a), but does not close: near x_rel = 2.9 a, y_rel stays at
-0.15-0.25 a and the disks drift apart (largest distance from the path 0.98 a).
-pb 8 (mean pressure ~0) without relax: the early attraction brings the disks to
-a gap of 0.08 and they stay close (largest |r| 2.19 a). So the crossing near
-x_rel 2.83 a of session 7 came from the two artifacts partly cancelling. The
-open trajectory with SETUP: path 0.23 a, final y_rel +15.7 % (was 0.26 a,
-+20 %); it still passes the other disk closer than Stokes'. Why the closed orbit
-opens is not known: candidates are the walls at 10 a (in a 10 x 10 box the orbit
-opens even with pb 0), the periodic images at 20 a, Re = 0.0125, or the SPH
-interaction at gaps ~r_c where the orbit turns (a 16 x 16 box with SETUP:
-see the end of results/variants.txt). closed_dx0.1 is session 7's run
-(pb 0, no relax), not rerun.
-
-Session 11: the 40 x 40 box of validation.md (walls at 20 a, SETUP, 10
-strains, results/closed_box40.dat, ~50 min on one core): the orbit now comes
-down to y_rel = 0.009 a at x_rel 3.08 a by strain 10 (box 20: stalls at 0.17 a
-and opens; box 16: 0.3 a), so the confinement decides whether it closes. It
-still turns too wide (x_rel 3.10 a against 2.889 a, path 0.214 a from
-Stokes') and too slowly. Not a static force: disks held at rest at the gaps of
-the turn (0.5-1.2 a) feel < 0.07 (pb auto; results/held_disks.txt). Left: the
-SPH squeeze deficit at gaps ~r_c (examples/validation/squeeze2d: SPH alone is
-5-7 % low at s ~ r_c at dx 0.2 and less at dx 0.1), i.e. dx 0.1 in the 40-box
-(~4 h here), and a box larger still.
-
-Session 12: the reference is now Stokes flow in each run's own channel (walls
-at y = 0 and the box side, x-period the box side: confined_reference, with
-stokes_channel's boundary integrals, as torque2d and jeffery2d), the unbounded
-trajectory beside it. Even the 40-box bends the Stokes orbit: from (0, 2.1 a) it
-turns at x_rel 2.983 a (unbounded 2.889) and crosses y_rel = 0 at strain 7.77
-(7.18); the two Stokes paths are 0.094 a apart, so the confinement left out of
-the old reference was as large as the limit. In the 20-box the Stokes orbit
-crawls across y_rel = 0 only at strain 12.6 (x_rel 3.53 a), in the 16-box and
-the 12-box it is open: SDPD's "opening" orbits of sessions 10-11 were mostly
-the walls (results/variants.txt, end). A bug went with it: the input fixed
-s_c = 0.45, which is r_c at dx = 0.1 (session 7's closed_dx0.1, withdrawn); it
-now takes s_c = r_c/2 at every dx (sc_rc).
-Measured (results/summary.txt): 40-box, closed, 14 strains: crosses at x_rel
-3.07 a (+2.9 %, PASS) but at strain 10.3 instead of 7.8 (FAIL), path 0.121 a;
-12-box, dx 0.2 -> 0.1 (8 strains, 4x the shear rate, ~7 / 27 min on one core):
-final y_rel 0.319 -> 0.426 a against Stokes' 0.444 (-28 % -> -4.1 %, PASS at
-dx 0.1), path 0.139 / 0.141 a; 20-box: open trajectory path 0.1005 a, final
-y_rel +7 %; closed start stays open at 0.15-0.2 a where Stokes crawls across.
-
-Session 27 (boundary_pressure_study, results/boundary_pressure.txt): the five
-runs with the pair's energy-conserving boundary_pressure hamiltonian (same
-SETUP) against the committed neumann ones. Better only in the 12-box at dx 0.2
-(path 0.074 a, final y_rel +1.1 %, against 0.139 a and -28 %); worse elsewhere:
-12-box at dx 0.1 0.535 a and +16 % (neumann 0.141 a, -4.1 %), 40-box path
-0.226 a, crossing at x_rel +7.5 % and strain +34 % (neumann 0.121 a, +2.9 %,
-+32.5 %), 20-box closed 1.15 a (0.36 a), open 0.156 a (0.100 a). The case
-stays with neumann; the slow turn (strain +33 %) is not the boundary pressure.
+Current reading (session 12's runs, results/summary.txt; the sessions before
+and the studies behind them are in examples/validation/two_disks/results/history.md):
+the full runs relax the fluid around the held disks for 8 time units and keep
+the mean pressure at zero (SETUP), with s_c = r_c/2 at every dx. The reference
+is Stokes flow in each run's own channel (walls and x-period as simulated).
+- 40 x 40 box (validation.md's), closed start: crosses y_rel = 0 at x_rel 3.07 a
+  (+2.9 %) but at strain 10.3 instead of 7.8 (+32.5 %), path 0.121 a from
+  Stokes'. The slow turn is unexplained: the reference has the walls, and it is
+  not the boundary pressure (session 27) or a static force between the disks
+  (held_disks.txt).
+- 20 x 20 box: the closed start stays open at y_rel 0.15-0.2 a where the Stokes
+  orbit crawls across (path 0.357 a); the open trajectory keeps within 0.1005 a
+  and ends 7 % high.
+- 12 x 12 box at 4x the shear rate, dx 0.2 -> 0.1: final y_rel -28 % -> -4.1 %
+  of Stokes', path 0.139 / 0.141 a. dx 0.1 in the 40-box (~13 h here) is not run.
+- With boundary_pressure hamiltonian (session 27, results/boundary_pressure.txt)
+  only the 12-box at dx 0.2 is better; the case stays with neumann.
 
 Checks (against the confined reference): the closed orbit crosses the line of
 the walls' motion (y_rel = 0) at the reference's x_rel, and the strain of the
