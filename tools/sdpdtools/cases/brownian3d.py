@@ -225,13 +225,15 @@ KOLMOGOROV = os.path.join(TOP, "examples", "validation", NAME, "in.kolmogorov")
 VISC_TEND, VISC_SETTLE, VISC_G, VISC_SEED = 6, 1, 131.6, 4321
 
 
-def fluid_viscosity(work):
+def fluid_viscosity(work, sound_factor=1.0):
     """The shear viscosity nu_eff = g/(U k^2) of the thermal fluid of the runs,
     without the sphere (in.kolmogorov: the same bcc cell, kB T, pair settings and
     time step, driven by g sin(k y)), mean and standard error over 1-unit
-    windows (~25 min on one core, reused when finished)"""
+    windows (~25 min on one core, reused when finished); sound_factor: c in
+    units of the runs' 15 v_th (at the runs' time step, as sound_speed_study up
+    to a factor 2)"""
     run(KOLMOGOROV, work, dict(T=KT, nu=NU, g=VISC_G, cell=L / CELLS, dtfactor=DT_FACTOR, seed=VISC_SEED,
-                               tend=VISC_TEND, nblk=VISC_TEND), reuse=True)
+                               tend=VISC_TEND, nblk=VISC_TEND, cfac=15.0 * sound_factor), reuse=True)
     amp = np.array(read_rows(os.path.join(work, "amp.dat")))[VISC_SETTLE:, 1]
     nus = VISC_G / (amp * (2 * math.pi / L) ** 2)
     return mean_and_error(nus)
@@ -346,12 +348,14 @@ SOUND_MAX_DT_FACTOR = 1.0
 
 
 def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpressure="neumann",
-                      out="sound_speed.txt"):
+                      out="sound_speed.txt", viscosity=False):
     """K/K_ZH of the held sphere at T = 0 and kB T = 1 for c = factor x 15 v_th
     (held_sphere_einstein; ~45 min per factor on one core at the runs' step),
     written to results/OUT; kB T = 1 only for factors up to 3 (a factor 3 or 4
     takes 13-19 min at T = 0, 3 at kB T = 1 35 min). With bpressure
-    hamiltonian and out boundary_pressure.txt: the other boundary pressure."""
+    hamiltonian and out boundary_pressure.txt: the other boundary pressure.
+    viscosity: also the thermal fluid's own viscosity at each factor up to 2
+    (fluid_viscosity, ~25 min each), and K_T/K_0 beside nu_eff/nu."""
     c0 = sound_speed(DX, dim=3)
     h = 1.33 * DX
     dt_visc = 0.125 * h * h / NU
@@ -363,8 +367,9 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpres
              f"K_ZH = {K_ZH:.2f} (Zick & Homsy).",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d; brownian3d.sound_speed_study('W'"
              + ("" if out == "sound_speed.txt" else f", {tuple(factors)}, bpressure='{bpressure}', out='{out}'")
-             + ")\" (PYTHONPATH=tools)",
+             + (", viscosity=True" if viscosity else "") + ")\" (PYTHONPATH=tools)",
              "# c/v_th  c       dt        kB T  K       +-     K/K_ZH"]
+    drags = {}
     for factor in factors:
         c = factor * c0
         limit = min(dt_visc, 0.25 * h / c)
@@ -376,8 +381,22 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpres
             wd = os.path.join(work, f"c{factor:g}_T{T:g}" + ("" if bpressure == "neumann" else f"_{bpressure}"))
             D, se = held_sphere_einstein(wd, T, blocks, c=c, dtfactor=dtfactor, bpressure=bpressure)
             K = KT / (NU * D)
+            drags[(factor, T)] = (K, K * se / D)
             lines.append(f"{15 * factor:<7g} {c:<7.1f} {dtfactor * limit:<9.4g} {T:<5g} {K:<7.2f} {K * se / D:<6.2f} "
                          f"{K / K_ZH:.3f}")
+            print(lines[-1], flush=True)
+    if viscosity:
+        lines.append("# the fluid alone at kB T = 1 (fluid_viscosity, in.kolmogorov, the runs' step): its viscosity "
+                     "against the drag's drop from T = 0")
+        lines.append("# c/v_th  nu_eff  +-     nu_eff/nu  K_T/K_0  +-")
+        for factor in factors:
+            if factor > 2 or (factor, 0.0) not in drags or (factor, KT) not in drags:
+                continue
+            nu_eff, nu_se = fluid_viscosity(os.path.join(work, f"viscosity_c{factor:g}"), factor)
+            (K0, se0), (KT_, seT) = drags[(factor, 0.0)], drags[(factor, KT)]
+            ratio = KT_ / K0
+            lines.append(f"{15 * factor:<7g}   {nu_eff:<7.2f} {nu_se:<6.2f} {nu_eff / NU:<10.3f} {ratio:<8.3f} "
+                         f"{ratio * math.hypot(se0 / K0, seT / KT_):.3f}")
             print(lines[-1], flush=True)
     with open(os.path.join(results_dir(NAME), out), "w") as f:
         f.write("\n".join(lines) + "\n")
