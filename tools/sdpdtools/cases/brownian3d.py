@@ -31,6 +31,17 @@ up to 30 v_th, the sound limit above); at kB T = 1 it is 0.892, 0.930 and
 1.000 at 15, 30 and 45 v_th. It runs past the exact value, so at a/dx 5 no c
 is the converged drag; runs at 45 v_th would meet Zick & Homsy's drag by
 choice of c, not by convergence.
+The boundary pressure (session 28, sound_speed_study(..., bpressure
+'hamiltonian', viscosity=True), results/boundary_pressure.txt): with the
+energy-conserving boundary pressure the held sphere's drag at 15 / 30 v_th is
+0.934 / 0.968 of Zick & Homsy's at T = 0 and 0.876 / 0.944 at kB T = 1 (neumann
+0.896 / 0.960 and 0.892 / 0.930). So it does not lift the thermal drag that D
+follows (at 15 v_th it lowers it), and T2 stays with neumann. What it changes
+is how the drag drops with the noise: K_T/K_0 = 0.938 / 0.975, about the
+thermal fluid's own viscosity ratio nu_eff/nu = 0.94 / 0.95 (in.kolmogorov),
+against neumann's 0.996 / 0.969. With hamiltonian the thermal drag is the
+T = 0 drag scaled by the fluid's viscosity, as for a continuum; with neumann the
+boundary hides the fluid's drop at 15 v_th.
 
 The sphere's centre, velocity and three boundary particles (tracers on arms
 along x, y and z) are written every 10 steps; the angular velocity is the least
@@ -395,7 +406,7 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpres
             nu_eff, nu_se = fluid_viscosity(os.path.join(work, f"viscosity_c{factor:g}"), factor)
             (K0, se0), (KT_, seT) = drags[(factor, 0.0)], drags[(factor, KT)]
             ratio = KT_ / K0
-            lines.append(f"{15 * factor:<7g}   {nu_eff:<7.2f} {nu_se:<6.2f} {nu_eff / NU:<10.3f} {ratio:<8.3f} "
+            lines.append(f"{15 * factor:<10g}{nu_eff:<8.2f}{nu_se:<7.2f}{nu_eff / NU:<11.3f}{ratio:<9.3f}"
                          f"{ratio * math.hypot(se0 / K0, seT / KT_):.3f}")
             print(lines[-1], flush=True)
     with open(os.path.join(results_dir(NAME), out), "w") as f:
