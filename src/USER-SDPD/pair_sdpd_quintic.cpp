@@ -244,9 +244,18 @@ void PairSDPDQuintic::compute_density()
       }
       if (hamiltonian) add_outside_density_row(i, batch_j.data(), batch_w.data(), nplain, jnum);
     } else {
+      // the hamiltonian's outside densities from the same scratch as the batch
+      if (hamiltonian && (int) batch_w.size() < jnum) {
+        batch_w.resize(jnum);
+        batch_j.resize(jnum);
+      }
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         if (jj == nplain) pair_fb[ii] = npair;
+        if (hamiltonian) {
+          batch_j[jj] = j;
+          batch_w[jj] = 0.0;
+        }
         const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
         const double rsq = dx * dx + dy * dy + dz * dz;
         const int jtype = type[j];
@@ -260,11 +269,12 @@ void PairSDPDQuintic::compute_density()
         const double wij = k.wnorm * wq;
         di += wij;
         if (newton_pair || j < nlocal) numdens[j] += wij;
-        if (hamiltonian) add_outside_density(i, j, wij);
+        if (hamiltonian) batch_w[jj] = wij;
         pj[npair] = j;
         pF[npair] = -k.fnorm * dwq * k.h * inv_r;
         pir[npair++] = inv_r;
       }
+      if (hamiltonian) add_outside_density_row(i, batch_j.data(), batch_w.data(), nplain, jnum);
     }
     numdens[i] += di;
     if (solids && nplain == jnum) pair_fb[ii] = npair;
