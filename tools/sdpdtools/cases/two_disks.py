@@ -25,7 +25,9 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   (+2.9 %) but at strain 10.3 instead of 7.8 (+32.5 %), path 0.121 a from
   Stokes'. The slow turn is unexplained: the reference has the walls, and it is
   not the boundary pressure (session 27) or a static force between the disks
-  (held_disks.txt).
+  (held_disks.txt). Nor the start's sensitivity (orbit_sensitivity,
+  results/orbit_sensitivity.txt): the Stokes orbit crossing at x_rel 3.07 a does
+  so at strain ~8.15, so the run is 26 % slower along an orbit of its size.
 - 20 x 20 box: the closed start stays open at y_rel 0.15-0.2 a where the Stokes
   orbit crawls across (path 0.357 a); the open trajectory keeps within 0.1005 a
   and ends 7 % high.
@@ -263,3 +265,38 @@ def boundary_pressure_study(work, finished=None):
             compare(v, f"{NAME} {bpressure}", name, strain, r_sim, r_ref)
     with open(os.path.join(results_dir(NAME), "boundary_pressure.txt"), "w") as f:
         f.write("\n".join(lines + v.lines) + "\n")
+
+
+# starting offsets y0/a for orbit_sensitivity: the case's 2.1 and just above
+SENSITIVITY_Y0 = (2.1, 2.105, 2.11)
+
+
+def orbit_sensitivity(work):
+    """results/orbit_sensitivity.txt: where the Stokes orbit from (0, y0) crosses
+    y_rel = 0 (strain and x_rel), unbounded and in the 40-box channel, for
+    y0 = SENSITIVITY_Y0, beside the committed 40-box run's crossing. The case's
+    start lies close to the separatrix, so the crossing strain is very sensitive
+    to y0; the pairs (x_rel, strain) show whether the simulated orbit is a
+    Stokes orbit of another size or one of the same size run slower. ~5 min per
+    confined trajectory on one core (cached in work)."""
+    os.makedirs(work, exist_ok=True)
+    strains = np.linspace(0.0, 14.0, 1401)
+    lines = ["# two_disks (M1): the crossing of y_rel = 0 by the Stokes orbit from (0, y0), unbounded and in the "
+             "40 x 40 channel (confined_reference)",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
+             "two_disks.orbit_sensitivity('W')\" (PYTHONPATH=tools)",
+             "# y0/a   unbounded: strain  x_rel/a   box 40: strain  x_rel/a"]
+    for y0 in SENSITIVITY_Y0:
+        r0 = complex(0.0, y0)
+        free = crossing(strains, reference(r0, strains))
+        confined = crossing(strains, confined_reference(r0, strains, 40.0,
+                                                        cache=os.path.join(work, f"confined_y{y0:g}.dat")))
+        cells = [f"{value:<9.3f}" if value is not None else "open     " for value in (*free, *confined)]
+        lines.append(f"{y0:<8g} {cells[0]}          {cells[1]} {cells[2]}       {cells[3]}")
+    strain, r_sim = read_committed("closed_box40")
+    s_sim, x_sim = crossing(strain, r_sim)
+    lines.append(f"# the committed 40-box run (closed_box40.dat, from y0 = {r_sim[0].imag:g}): crosses at strain "
+                 f"{s_sim:.3f}, x_rel {x_sim:.3f} a")
+    with open(os.path.join(results_dir(NAME), "orbit_sensitivity.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines), flush=True)
