@@ -27,7 +27,10 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   not the boundary pressure (session 27) or a static force between the disks
   (held_disks.txt). Nor the start's sensitivity (orbit_sensitivity,
   results/orbit_sensitivity.txt): the Stokes orbit crossing at x_rel 3.07 a does
-  so at strain ~8.15, so the run is 26 % slower along an orbit of its size.
+  so at strain ~8.15, so the run is 26 % slower along an orbit of its size. The
+  lag looks like resolution: at dx 0.2 the 12-box run falls behind its
+  reference as the 40-box one does (-0.19 / -0.15 a in x_rel by strain 4); at
+  dx 0.1 it is slightly ahead (+0.06 a).
 - 20 x 20 box: the closed start stays open at y_rel 0.15-0.2 a where the Stokes
   orbit crawls across (path 0.357 a); the open trajectory keeps within 0.1005 a
   and ends 7 % high.
@@ -297,6 +300,13 @@ def orbit_sensitivity(work):
     s_sim, x_sim = crossing(strain, r_sim)
     lines.append(f"# the committed 40-box run (closed_box40.dat, from y0 = {r_sim[0].imag:g}): crosses at strain "
                  f"{s_sim:.3f}, x_rel {x_sim:.3f} a")
+    # the lag along the orbit in the committed closed runs against their own
+    # confined reference (columns 6-7 of the .dat files), by resolution
+    lines.append("# x_rel/a of the committed closed runs, simulation - Stokes in the same channel, at strains 2, 4, 6")
+    for name in ("closed_box40", "closed_dx0.2_box12", "closed_dx0.1_box12"):
+        rows = np.array(read_rows(os.path.join(results_dir(NAME), f"{name}.dat")))
+        lags = [rows[np.argmin(abs(rows[:, 0] - S)), 1] - rows[np.argmin(abs(rows[:, 0] - S)), 5] for S in (2, 4, 6)]
+        lines.append(f"#   {name:<20} " + "  ".join(f"{lag:+.3f}" for lag in lags))
     with open(os.path.join(results_dir(NAME), "orbit_sensitivity.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines), flush=True)
