@@ -658,9 +658,6 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
     }
     const double *const beta_fb = fb_beta.data(), *const dv_fb = fb_dv.data();    // after their resize
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
-    // the rare pairs of two solids sum apart, so that fxi.. never escape to
-    // memory (a store and reload in every pair's dependency chain)
-    double fsolid[3] = {0.0, 0.0, 0.0};
 
     // form B at T > 0: draw the Gaussians of all pairs of i in one vectorised
     // batch, separate from the force arithmetic
@@ -688,7 +685,7 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
       // one solid unless the box changes
       if (SOLIDS && solid[i] >= 0 && solid[j] >= 0 && (!bb_pairs || solid[i] == solid[j])) {
         if (hamiltonian && solid[i] != solid[j])
-          add_solid_pressure_force(i, j, pF[first + jj], dx, dy, dz, fsolid);
+          add_solid_pressure_force(i, j, pF[first + jj], dx, dy, dz, fxi, fyi, fzi);
         continue;
       }
 
@@ -765,9 +762,9 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
         else ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
       }
     }
-    f[i][0] += fxi + fsolid[0];
-    f[i][1] += fyi + fsolid[1];
-    f[i][2] += fzi + fsolid[2];
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
   }
 }
 
@@ -781,15 +778,15 @@ template <int FORM, int THERMAL, int SOLIDS, int ISO> void PairSDPDQuintic::comp
 ------------------------------------------------------------------------- */
 
 void PairSDPDQuintic::add_solid_pressure_force(int i, int j, double Fij, double dx, double dy,
-                                               double dz, double fi[3])
+                                               double dz, double &fxi, double &fyi, double &fzi)
 {
   double pti, ptj;
   solid_pair_pterms(i, j, dx, dy, dz, pti, ptj);
   const double fpair = SDPD::PairForce::conservative(Fij, pti, ptj);
   const int nlocal = atom->nlocal;
-  fi[0] += fpair * dx;
-  fi[1] += fpair * dy;
-  fi[2] += fpair * dz;
+  fxi += fpair * dx;
+  fyi += fpair * dy;
+  fzi += fpair * dz;
   if (force->newton_pair || j < nlocal) {
     double *const *const f = atom->f;
     f[j][0] -= fpair * dx;

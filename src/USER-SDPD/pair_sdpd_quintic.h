@@ -157,7 +157,7 @@ class PairSDPDQuintic : public Pair {
   void add_outside_density_row(int i, const int *js, const double *w, int nplain, int n);
   void solid_pair_pterms(int i, int j, double dx, double dy, double dz, double &pti, double &ptj) const;
   void add_solid_pressure_force(int i, int j, double Fij, double dx, double dy, double dz,
-                                double fi[3]);
+                                double &fxi, double &fyi, double &fzi);
   void update_boundary_pressure(int nall);
   double boundary_density(int i, double m) const;
   template <int FORM, int THERMAL, int SOLIDS, int ISO> void compute_forces();
