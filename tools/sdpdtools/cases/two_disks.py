@@ -305,7 +305,8 @@ def orbit_sensitivity(work):
     lines.append("# x_rel/a of the committed closed runs, simulation - Stokes in the same channel, at strains 2, 4, 6")
     for name in ("closed_box40", "closed_dx0.2_box12", "closed_dx0.1_box12"):
         rows = np.array(read_rows(os.path.join(results_dir(NAME), f"{name}.dat")))
-        lags = [rows[np.argmin(abs(rows[:, 0] - S)), 1] - rows[np.argmin(abs(rows[:, 0] - S)), 5] for S in (2, 4, 6)]
+        at = [np.argmin(abs(rows[:, 0] - S)) for S in (2, 4, 6)]
+        lags = rows[at, 1] - rows[at, 5]
         lines.append(f"#   {name:<20} " + "  ".join(f"{lag:+.3f}" for lag in lags))
     with open(os.path.join(results_dir(NAME), "orbit_sensitivity.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
