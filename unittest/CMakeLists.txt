@@ -250,6 +250,12 @@ add_test(NAME tools:run_reuse
                  $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/run-reuse)
 set_tests_properties(tools:run_reuse PROPERTIES PASS_REGULAR_EXPRESSION "run_reuse: OK")
 
+# ---- two_disks (M1) in parts: stopped by its wall-time limit and continued from restart files
+add_test(NAME tools:two_disks_parts
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_two_disks_parts.py ${SDPD_DIR}/tools
+                 $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/two-disks-parts)
+set_tests_properties(tools:two_disks_parts PROPERTIES PASS_REGULAR_EXPRESSION "two_disks_parts: OK")
+
 # ---- tools/validate keeps the notes of a case's summary.txt when it is rerun
 add_test(NAME tools:summary_notes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary_notes.py ${SDPD_DIR}/tools

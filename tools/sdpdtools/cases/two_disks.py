@@ -23,19 +23,19 @@ the mean pressure at zero (SETUP), with s_c = r_c/2 at every dx. The reference
 is Stokes flow in each run's own channel (walls and x-period as simulated).
 - 40 x 40 box (validation.md's), closed start: crosses y_rel = 0 at x_rel 3.07 a
   (+2.9 %) but at strain 10.3 instead of 7.8 (+32.5 %), path 0.121 a from
-  Stokes'. The slow turn is unexplained: the reference has the walls, and it is
-  not the boundary pressure (session 27) or a static force between the disks
-  (held_disks.txt). Nor the start's sensitivity (orbit_sensitivity,
-  results/orbit_sensitivity.txt): the Stokes orbit crossing at x_rel 3.07 a does
-  so at strain ~8.15, so the run is 26 % slower along an orbit of its size. The
-  lag looks like resolution: at dx 0.2 the 12-box run falls behind its
-  reference as the 40-box one does (-0.19 / -0.15 a in x_rel by strain 4); at
-  dx 0.1 it is slightly ahead (+0.06 a).
+  Stokes'. The slow turn is the fluid's inertia at the case's Re = 0.0125
+  (reynolds_study, results/reynolds.txt, session 29): at half the shear rate
+  the same start crosses at strain 7.96, x_rel 3.01 a (+2.5 %, +1.0 %), path
+  0.083 a, within all three limits; at 4x (Re 0.05) it stays open. The start
+  lies close to the separatrix (orbit_sensitivity: 0.5 % more in y0 adds 9 %
+  to the Stokes crossing strain), where forces this small decide the turn.
 - 20 x 20 box: the closed start stays open at y_rel 0.15-0.2 a where the Stokes
-  orbit crawls across (path 0.357 a); the open trajectory keeps within 0.1005 a
-  and ends 7 % high.
-- 12 x 12 box at 4x the shear rate, dx 0.2 -> 0.1: final y_rel -28 % -> -4.1 %
-  of Stokes', path 0.139 / 0.141 a. dx 0.1 in the 40-box (~13 h here) is not run.
+  orbit crawls across (path 0.357 a; at half the shear rate still open, path
+  0.122 a); the open trajectory keeps within 0.1005 a and ends 7 % high.
+- 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
+  -> -4.1 % of Stokes', path 0.139 / 0.141 a.
+- Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
+  so a run of more than a session's hours accumulates across sessions.
 - With boundary_pressure hamiltonian (session 27, results/boundary_pressure.txt)
   only the 12-box at dx 0.2 is better; the case stays with neumann.
 
@@ -45,7 +45,9 @@ crossing; the open trajectory leaves with the reference's final offset y_rel
 (5 %); for both the largest distance of the simulated path from the reference
 path (0.1 a). The distance from the unbounded path is printed.
 """
+import glob
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -71,9 +73,8 @@ BOX12 = dict(offset=(0.0, 2.1), nstrain=8.0, box=12.0, gammadot=4 * GAMMADOT, ta
 SETUP = dict(relax=8.0, pb="auto")
 
 
-def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1,
-             hdx=1.5, tag="", **pair_vars):
-    """pair_vars: further -var settings of in.two_disks (isotropic, beta_max, sc_rc, lub, relax, pb)"""
+def prepare(work, name, offset, box, dx, hdx, tag):
+    """The run folder and its data file: the two disks about the box centre"""
     wd = os.path.join(work, f"{name}_dx{dx:g}{tag}")
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.two")
@@ -84,14 +85,57 @@ def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, n
                     "--dx", str(dx), "--rc", str(3 * hdx * dx), "--radius", "1", "--walls",
                     "--at", str(x1), str(y1), "--at", str(x2), str(y2), "-o", data],
                    check=True, capture_output=True)
+    return wd, data
+
+
+def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1,
+             hdx=1.5, tag="", **pair_vars):
+    """pair_vars: further -var settings of in.two_disks (isotropic, beta_max, sc_rc, lub, relax, pb)"""
+    wd, data = prepare(work, name, offset, box, dx, hdx, tag)
     run(SCRIPT, wd, dict(data=data, L=box, dx=dx, gammadot=gammadot, nstrain=nstrain, hdx=hdx, **pair_vars),
         nprocs=nprocs, reuse=True)
     return read_centres(os.path.join(wd, "centres.dat"))
 
 
+RESTARTS = ("two.restart.a", "two.restart.b", "two.restart.last")
+# in.two_disks' line after the sheared run: the run reached its end when both steps agree
+REACHED_END = re.compile(r"two_disks: step (\d+) of \1\b")
+
+
+def simulate_in_parts(work, name, offset, nstrain, walltime, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1,
+                      hdx=1.5, tag="", **pair_vars):
+    """simulate() for runs longer than a session: one part of at most walltime
+    seconds of shear (the relaxation, in the first part, is not limited),
+    continued by the next call from the newest restart file in the run folder
+    (the one written at the stop, or the last of every 1/4 strain if the part
+    was killed). Returns (done, strain, c2 - c1 so far). The parts must use the
+    same lmp binary and settings (the restart files are the binary's own)."""
+    wd = os.path.join(work, f"{name}_dx{dx:g}{tag}")
+    parts = sorted(glob.glob(os.path.join(wd, "log.part*.lammps")), key=lambda p: int(p.split("part")[-1][:-7]))
+    if parts:
+        with open(parts[-1]) as f:
+            if REACHED_END.search(f.read()):
+                return (True,) + read_centres(os.path.join(wd, "centres.dat"))
+    restarts = [os.path.join(wd, f) for f in RESTARTS if os.path.exists(os.path.join(wd, f))]
+    variables = dict(L=box, dx=dx, gammadot=gammadot, nstrain=nstrain, hdx=hdx, walltime=walltime, **pair_vars)
+    if restarts:
+        variables.update(data=os.path.join(wd, "data.two"), resume="yes",
+                         restart=os.path.basename(max(restarts, key=os.path.getmtime)))
+    else:
+        wd, variables["data"] = prepare(work, name, offset, box, dx, hdx, tag)
+    log = run(SCRIPT, wd, variables, nprocs=nprocs, log=f"log.part{len(parts) + 1}.lammps")
+    return (REACHED_END.search(log) is not None,) + read_centres(os.path.join(wd, "centres.dat"))
+
+
 def read_centres(path):
-    """strain and the relative position c2 - c1 (complex) from centres.dat"""
+    """strain and the relative position c2 - c1 (complex) from centres.dat; of
+    rows written again by a continued run (simulate_in_parts) the later ones"""
     rows = np.array(read_rows(path))
+    keep = np.ones(len(rows), bool)
+    for k in range(1, len(rows)):      # a row at or before an earlier one's strain starts a part again
+        if rows[k, 0] <= rows[k - 1, 0]:
+            keep[:k] &= rows[:k, 0] < rows[k, 0] - 1e-9
+    rows = rows[keep]
     return rows[:, 0], (rows[:, 3] - rows[:, 1]) + 1j * (rows[:, 4] - rows[:, 2])
 
 
@@ -309,5 +353,93 @@ def orbit_sensitivity(work):
         lags = rows[at, 1] - rows[at, 5]
         lines.append(f"#   {name:<20} " + "  ".join(f"{lag:+.3f}" for lag in lags))
     with open(os.path.join(results_dir(NAME), "orbit_sensitivity.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines), flush=True)
+
+
+# reynolds_study: the closed start (dx 0.2, SETUP) per box at these multiples
+# of the case's shear rate (Re = 0.0125 x the multiple) with the relaxation
+# time of each (4x: 4, the rest SETUP's 8), and the strains run; the case's
+# rate is the committed run (COMMITTED_CLOSED)
+RATE_RUNS = {40.0: ((0.5, 8.0), (2.0, 8.0), (4.0, 4.0)), 20.0: ((0.25, 8.0), (0.5, 8.0))}
+RATE_STRAINS = {40.0: 11.0, 20.0: 14.0}
+COMMITTED_CLOSED = {40.0: "closed_box40", 20.0: "closed"}
+
+
+def reynolds_name(box, factor):
+    """results file of a reynolds_study run's trajectory (without .dat)"""
+    return f"reynolds_box{box:g}_rate{factor:g}x"
+
+
+def reynolds_study(work, box=40.0, finished=None, committed=False):
+    """results/reynolds.txt (40-box) or reynolds_boxB.txt: does the fluid's
+    inertia slow the closed orbit? The closed start at dx 0.2 with the full
+    case's settings at RATE_RUNS' multiples of its shear rate (Re = 0.0125
+    times the multiple) and the committed run at the case's rate, each against
+    Stokes flow in the channel (full()'s checks; in strain units the reference
+    is the same for all), x_rel, y_rel every 2 strains, the trajectories as
+    results/reynolds_boxB_rateFx.dat and a plot (reynolds*.png). finished:
+    {multiple: centres.dat} of runs already made; committed: the others from
+    those results files; else each is run in work (and reused there). On one
+    core, 40-box: ~20 min at 4x, 25 min at 2x, 75 min at 0.5x; 20-box: 25 min
+    at 0.5x, 50 min at 0.25x."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    finished = finished or {}
+    os.makedirs(work, exist_ok=True)
+    offset, _ = TRAJECTORIES["closed"]
+    suffix = "" if box == 40.0 else f"_box{box:g}"
+    lines = [f"# two_disks (M1): the {box:g} x {box:g} box closed start, dx 0.2, pb auto, s_c = r_c/2, at multiples "
+             f"of the case's shear rate {GAMMADOT:g} (Re = 0.0125 x the multiple), against Stokes flow in the same "
+             "channel",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
+             f"two_disks.reynolds_study('W', box={box:g})\" (PYTHONPATH=tools; committed=True reports the "
+             "committed trajectories again)"]
+    v = Verdicts()
+    every2 = np.arange(2.0, RATE_STRAINS[box] + 1e-9, 2.0)
+    table = [f"# x_rel/a y_rel/a at strains {', '.join(f'{S:g}' for S in every2)} (Stokes in the channel last)"]
+    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    runs = sorted(RATE_RUNS[box] + ((1.0, SETUP["relax"]),))
+    for factor, relax in runs:
+        if factor == 1.0:
+            strain, r_sim = read_committed(COMMITTED_CLOSED[box])
+        elif factor in finished:
+            strain, r_sim = read_centres(finished[factor])
+        elif committed:
+            strain, r_sim = read_committed(reynolds_name(box, factor))
+        else:
+            strain, r_sim = simulate(work, "closed", offset, RATE_STRAINS[box], box=box,
+                                     gammadot=factor * GAMMADOT, tag=f"_box{box:g}_rate{factor:g}x",
+                                     **dict(SETUP, relax=relax))
+        # the runs share a start: a cache per length of run (its key checks the grid)
+        cache = os.path.join(work, f"confined_closed_box{box:g}_to{strain[-1]:.0f}.dat")
+        r_ref = confined_reference(r_sim[0], strain, box, cache=cache)
+        name = f"Re {0.0125 * factor:g} (relax {relax:g}){', committed' if factor == 1.0 else ''}"
+        compare(v, f"{NAME} reynolds", name, strain, r_sim, r_ref)
+        at = [np.argmin(abs(strain - S)) for S in every2]
+        table.append(f"#   {name:<31} " + "  ".join(f"{r_sim[k].real:.3f} {r_sim[k].imag:+.3f}" for k in at))
+        if factor != 1.0:
+            with open(os.path.join(results_dir(NAME), reynolds_name(box, factor) + ".dat"), "w") as f:
+                f.write(f"# {box:g}-box closed start, dx 0.2, {factor:g} x the case's shear rate ({name}): strain  "
+                        "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a\n")
+                for s, p, c in zip(strain, r_sim, r_ref):
+                    f.write(f"{s:.5g} {p.real:.6g} {p.imag:.6g} {c.real:.6g} {c.imag:.6g}\n")
+        ax.plot(r_sim.real, r_sim.imag, "-", lw=1.2, label=f"SDPD, {name}")
+    ax.plot(r_ref.real, r_ref.imag, "k--", lw=1.5, label="Stokes in the same channel")
+    table.append(f"#   {'Stokes':<31} " + "  ".join(f"{r_ref[k].real:.3f} {r_ref[k].imag:+.3f}" for k in at))
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
+    ax.axhline(0.0, color="0.6", lw=0.5)
+    ax.set_xlim(-0.5, 4.5)
+    ax.set_ylim(-1.0, 2.3)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x_rel / a (flow direction)")
+    ax.set_ylabel("y_rel / a")
+    ax.set_title(f"M1 closed start, {box:g} x {box:g} box, dx 0.2: the turn against the Reynolds number", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    save_png(fig, os.path.join(results_dir(NAME), f"reynolds{suffix}.png"))
+    lines += v.lines + table
+    with open(os.path.join(results_dir(NAME), f"reynolds{suffix}.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines), flush=True)
