@@ -23,15 +23,29 @@ the mean pressure at zero (SETUP), with s_c = r_c/2 at every dx. The reference
 is Stokes flow in each run's own channel (walls and x-period as simulated).
 - 40 x 40 box (validation.md's), closed start: crosses y_rel = 0 at x_rel 3.07 a
   (+2.9 %) but at strain 10.3 instead of 7.8 (+32.5 %), path 0.121 a from
-  Stokes'. The slow turn is the fluid's inertia at the case's Re = 0.0125
+  Stokes'. Two errors of opposite sign meet on a start close to the separatrix
+  (orbit_sensitivity: 0.5 % more in y0 adds 9 % to the Stokes crossing
+  strain). The fluid's inertia at the case's Re = 0.0125 opens the orbit
   (reynolds_study, results/reynolds.txt, session 29): at half the shear rate
-  the same start crosses at strain 7.96, x_rel 3.01 a (+2.5 %, +1.0 %), path
-  0.083 a, within all three limits; at 4x (Re 0.05) it stays open. The start
-  lies close to the separatrix (orbit_sensitivity: 0.5 % more in y0 adds 9 %
-  to the Stokes crossing strain), where forces this small decide the turn.
-- 20 x 20 box: the closed start stays open at y_rel 0.15-0.2 a where the Stokes
-  orbit crawls across (path 0.357 a; at half the shear rate still open, path
-  0.122 a); the open trajectory keeps within 0.1005 a and ends 7 % high.
+  the start crosses at strain 7.96, x_rel 3.01 a (+2.5 %, +1.0 %), path
+  0.083 a, within all three limits; at 4x (Re 0.05) it stays open. The
+  resolution acts at every Re: at dx 0.2 the disks pass each other too
+  slowly (x_rel at strain 4 is 0.14-0.16 a behind Stokes' in the 20- and
+  40-box from Re 0.003 to 0.025; in the 12-box at Re 0.05 0.19 a behind at
+  dx 0.2, 0.06 a ahead at dx 0.1). Whether that makes the orbit small and
+  early at Re -> 0, so that half the rate passes by the two cancelling, is
+  open: a 40-box run at a quarter of the rate (~150 min on one core) would
+  tell.
+- 20 x 20 box (results/reynolds_box20.txt and .png, session 30): its Stokes
+  orbit crawls across y_rel = 0 at strain 12.6 and x_rel 3.53 a, within
+  0.08 a of it from strain 10 on. The runs at a quarter, half and the full
+  case's rate follow one path to (3.0, 0.3 a), up to 0.1 a below Stokes',
+  then wiggle by ~0.05 a as the disks pass the fluid lattice, and part: at a
+  quarter (Re 0.003125) the orbit turns down at x_rel 3.2 a, crossing at
+  strain 10.86 (-14 %, x_rel -9.4 %, path 0.398 a); at half and the full rate
+  it stays open (path 0.122 / 0.357 a). The orbit's margin is below the
+  wiggles, so this start does not discriminate at dx 0.2. The open trajectory
+  keeps within 0.1005 a and ends 7 % high.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
@@ -223,6 +237,17 @@ def read_committed(name):
     return rows[:, 0], rows[:, 1] + 1j * rows[:, 2]
 
 
+def trajectory_of(key, finished, committed_name, run_it):
+    """strain and c2 - c1 of one of a study's runs: from finished[key] (its
+    centres.dat) if there, else from results/committed_name.dat if a name is
+    given, else run_it()"""
+    if key in finished:
+        return read_centres(finished[key])
+    if committed_name:
+        return read_committed(committed_name)
+    return run_it()
+
+
 def full_cases():
     """The runs of the full case: (name, simulate's settings, label)"""
     cases = [(name, dict(offset=o, nstrain=n, box=20.0, **SETUP), "dx = 0.2, box 20")
@@ -248,12 +273,8 @@ def full(work, v, runs=None, committed=False):
     fig, (ax, zoom) = plt.subplots(2, 1, figsize=(7.5, 9.0))
     os.makedirs(work, exist_ok=True)    # the confined references' cache
     for name, kw, label in full_cases():
-        if name in runs:
-            strain, r_sim = read_centres(runs[name])
-        elif committed:
-            strain, r_sim = read_committed(name)
-        else:
-            strain, r_sim = simulate(work, name.split("_")[0], **kw)
+        strain, r_sim = trajectory_of(name, runs, committed and name,
+                                      lambda: simulate(work, name.split("_")[0], **kw))
         r_free = reference(r_sim[0], strain)
         r_ref = confined_reference(r_sim[0], strain, kw["box"],
                                    cache=os.path.join(work, f"confined_{name}.dat"))
@@ -301,13 +322,10 @@ def boundary_pressure_study(work, finished=None):
     v = Verdicts()
     for name, kw, label in full_cases():
         for bpressure in ("neumann", "hamiltonian"):
-            if bpressure == "neumann":
-                strain, r_sim = read_committed(name)
-            elif name in finished:
-                strain, r_sim = read_centres(finished[name])
-            else:
-                strain, r_sim = simulate(work, name.split("_")[0], **dict(kw, tag=kw.get("tag", "") + "_hamiltonian",
-                                                                          bpressure=bpressure))
+            hamiltonian = dict(kw, tag=kw.get("tag", "") + "_hamiltonian", bpressure=bpressure)
+            strain, r_sim = trajectory_of(name, finished if bpressure == "hamiltonian" else {},
+                                          bpressure == "neumann" and name,
+                                          lambda: simulate(work, name.split("_")[0], **hamiltonian))
             r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
             compare(v, f"{NAME} {bpressure}", name, strain, r_sim, r_ref)
     with open(os.path.join(results_dir(NAME), "boundary_pressure.txt"), "w") as f:
@@ -399,19 +417,13 @@ def reynolds_study(work, box=40.0, finished=None, committed=False):
     v = Verdicts()
     every2 = np.arange(2.0, RATE_STRAINS[box] + 1e-9, 2.0)
     table = [f"# x_rel/a y_rel/a at strains {', '.join(f'{S:g}' for S in every2)} (Stokes in the channel last)"]
-    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    fig, (ax, zoom) = plt.subplots(2, 1, figsize=(7.5, 9.0))
     runs = sorted(RATE_RUNS[box] + ((1.0, SETUP["relax"]),))
     for factor, relax in runs:
-        if factor == 1.0:
-            strain, r_sim = read_committed(COMMITTED_CLOSED[box])
-        elif factor in finished:
-            strain, r_sim = read_centres(finished[factor])
-        elif committed:
-            strain, r_sim = read_committed(reynolds_name(box, factor))
-        else:
-            strain, r_sim = simulate(work, "closed", offset, RATE_STRAINS[box], box=box,
-                                     gammadot=factor * GAMMADOT, tag=f"_box{box:g}_rate{factor:g}x",
-                                     **dict(SETUP, relax=relax))
+        settings = dict(SETUP, relax=relax, box=box, gammadot=factor * GAMMADOT, tag=f"_box{box:g}_rate{factor:g}x")
+        from_file = COMMITTED_CLOSED[box] if factor == 1.0 else committed and reynolds_name(box, factor)
+        strain, r_sim = trajectory_of(factor, {} if factor == 1.0 else finished, from_file,
+                                      lambda: simulate(work, "closed", offset, RATE_STRAINS[box], **settings))
         # the runs share a start: a cache per length of run (its key checks the grid)
         cache = os.path.join(work, f"confined_closed_box{box:g}_to{strain[-1]:.0f}.dat")
         r_ref = confined_reference(r_sim[0], strain, box, cache=cache)
@@ -425,19 +437,24 @@ def reynolds_study(work, box=40.0, finished=None, committed=False):
                         "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a\n")
                 for s, p, c in zip(strain, r_sim, r_ref):
                     f.write(f"{s:.5g} {p.real:.6g} {p.imag:.6g} {c.real:.6g} {c.imag:.6g}\n")
-        ax.plot(r_sim.real, r_sim.imag, "-", lw=1.2, label=f"SDPD, {name}")
-    ax.plot(r_ref.real, r_ref.imag, "k--", lw=1.5, label="Stokes in the same channel")
-    table.append(f"#   {'Stokes':<31} " + "  ".join(f"{r_ref[k].real:.3f} {r_ref[k].imag:+.3f}" for k in at))
+        for axis in (ax, zoom):
+            axis.plot(r_sim.real, r_sim.imag, "-", lw=1.2, label=f"SDPD, {name}")
     t = np.linspace(0, 2 * np.pi, 200)
-    ax.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
-    ax.axhline(0.0, color="0.6", lw=0.5)
+    for axis in (ax, zoom):
+        axis.plot(r_ref.real, r_ref.imag, "k--", lw=1.5, label="Stokes in the same channel")
+        axis.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
+        axis.axhline(0.0, color="0.6", lw=0.5)
+        axis.set_aspect("equal")
+        axis.set_xlabel("x_rel / a (flow direction)")
+        axis.set_ylabel("y_rel / a")
+    table.append(f"#   {'Stokes':<31} " + "  ".join(f"{r_ref[k].real:.3f} {r_ref[k].imag:+.3f}" for k in at))
     ax.set_xlim(-0.5, 4.5)
     ax.set_ylim(-1.0, 2.3)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x_rel / a (flow direction)")
-    ax.set_ylabel("y_rel / a")
     ax.set_title(f"M1 closed start, {box:g} x {box:g} box, dx 0.2: the turn against the Reynolds number", fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
+    zoom.set_xlim(2.4, 4.0)
+    zoom.set_ylim(-0.5, 0.7)
+    zoom.set_title("the turn", fontsize=8)
     save_png(fig, os.path.join(results_dir(NAME), f"reynolds{suffix}.png"))
     lines += v.lines + table
     with open(os.path.join(results_dir(NAME), f"reynolds{suffix}.txt"), "w") as f:
