@@ -23,12 +23,13 @@ the mean pressure at zero (SETUP), with s_c = r_c/2 at every dx. The reference
 is Stokes flow in each run's own channel (walls and x-period as simulated).
 - 40 x 40 box (validation.md's), closed start: crosses y_rel = 0 at x_rel 3.07 a
   (+2.9 %) but at strain 10.3 instead of 7.8 (+32.5 %), path 0.121 a from
-  Stokes'. Two errors of opposite sign meet on a start close to the separatrix
+  Stokes'. Two effects act on a start close to the separatrix
   (orbit_sensitivity: 0.5 % more in y0 adds 9 % to the Stokes crossing
   strain). The fluid's inertia at the case's Re = 0.0125 opens the orbit
-  (reynolds_study, results/reynolds.txt, session 29): at half the shear rate
-  the start crosses at strain 7.96, x_rel 3.01 a (+2.5 %, +1.0 %), path
-  0.083 a, within all three limits; at 4x (Re 0.05) it stays open. The
+  (reynolds_study, results/reynolds.txt and .png, sessions 29-30; the turn
+  moves out monotonically with Re): at half the shear rate the start crosses
+  at strain 7.96, x_rel 3.01 a (+2.5 %, +1.0 %), path 0.083 a, within all
+  three limits; at 4x (Re 0.05) it stays open. The
   resolution acts at every Re: at dx 0.2 the disks pass each other too
   slowly (x_rel at strain 4 is 0.14-0.16 a behind Stokes' in the 20- and
   40-box from Re 0.003 to 0.025; in the 12-box at Re 0.05 0.19 a behind at
