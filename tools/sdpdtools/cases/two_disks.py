@@ -35,7 +35,7 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   40-box from Re 0.003 to 0.025; in the 12-box at Re 0.05 0.19 a behind at
   dx 0.2, 0.06 a ahead at dx 0.1). Whether that makes the orbit small and
   early at Re -> 0, so that half the rate passes by the two cancelling, is
-  open: a 40-box run at a quarter of the rate (~150 min on one core) would
+  open: a 40-box run at a quarter of the rate (~3-4 h on one core) would
   tell.
 - 20 x 20 box (results/reynolds_box20.txt and .png, session 30): its Stokes
   orbit crawls across y_rel = 0 at strain 12.6 and x_rel 3.53 a, within
