@@ -88,9 +88,14 @@ BOX12 = dict(offset=(0.0, 2.1), nstrain=8.0, box=12.0, gammadot=4 * GAMMADOT, ta
 SETUP = dict(relax=8.0, pb="auto")
 
 
+def run_folder(work, name, dx, tag):
+    """where simulate() and simulate_in_parts() run a case"""
+    return os.path.join(work, f"{name}_dx{dx:g}{tag}")
+
+
 def prepare(work, name, offset, box, dx, hdx, tag):
     """The run folder and its data file: the two disks about the box centre"""
-    wd = os.path.join(work, f"{name}_dx{dx:g}{tag}")
+    wd = run_folder(work, name, dx, tag)
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.two")
     c = 0.5 * box
@@ -125,7 +130,7 @@ def simulate_in_parts(work, name, offset, nstrain, walltime, box=20.0, dx=0.2, g
     (the one written at the stop, or the last of every 1/4 strain if the part
     was killed). Returns (done, strain, c2 - c1 so far). The parts must use the
     same lmp binary and settings (the restart files are the binary's own)."""
-    wd = os.path.join(work, f"{name}_dx{dx:g}{tag}")
+    wd = run_folder(work, name, dx, tag)
     parts = sorted(glob.glob(os.path.join(wd, "log.part*.lammps")), key=lambda p: int(p.split("part")[-1][:-7]))
     if parts:
         with open(parts[-1]) as f:
