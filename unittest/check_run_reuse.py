@@ -12,13 +12,11 @@ import shutil
 import sys
 
 sys.path.insert(0, sys.argv[1])
-from expectations import expect, finish  # noqa: E402
+from expectations import expect, finish, scratch_folder  # noqa: E402
 from sdpdtools import lammps  # noqa: E402
 
 os.environ["SDPD_LMP"] = sys.argv[2]
-work = sys.argv[3]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
+work = scratch_folder(sys.argv[3])
 script = os.path.join(work, "in.count")
 with open(script, "w") as f:
     # every real run appends one line to runs.txt, so the number of lines counts them

@@ -4,16 +4,13 @@ hand after earlier runs, in their order; a new file has the header and the
 checks only. Arguments: tools folder, scratch folder.
 Prints "summary_notes: OK" when all hold."""
 import os
-import shutil
 import sys
 
 sys.path.insert(0, sys.argv[1])
-from expectations import expect, finish  # noqa: E402
+from expectations import expect, finish, scratch_folder  # noqa: E402
 from sdpdtools.report import write_summary  # noqa: E402
 
-work = sys.argv[2]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
+work = scratch_folder(sys.argv[2])
 path = os.path.join(work, "summary.txt")
 
 write_summary(path, "case", ["case a: measured 1 PASS"])

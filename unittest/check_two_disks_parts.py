@@ -6,19 +6,16 @@ read_centres keeps the later of the rows a killed part's successor writes again.
 Arguments: tools folder, lmp binary, scratch folder.
 Prints "two_disks_parts: OK" when all hold."""
 import os
-import shutil
 import sys
 
 import numpy as np
 
 sys.path.insert(0, sys.argv[1])
-from expectations import expect, finish  # noqa: E402
+from expectations import expect, finish, scratch_folder  # noqa: E402
 from sdpdtools.cases import two_disks  # noqa: E402
 
 os.environ["SDPD_LMP"] = sys.argv[2]
-work = sys.argv[3]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
+work = scratch_folder(sys.argv[3])
 # the closed start in a 10-box at 4x the case's rate: ~5 s on one core
 settings = dict(box=10.0, gammadot=4 * two_disks.GAMMADOT, relax=0.2, pb="auto")
 offset = two_disks.TRAJECTORIES["closed"][0]
