@@ -46,7 +46,12 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   strain 10.86 (-14 %, x_rel -9.4 %, path 0.398 a); at half and the full rate
   it stays open (path 0.122 / 0.357 a). The orbit's margin is below the
   wiggles, so this start does not discriminate at dx 0.2. The open trajectory
-  keeps within 0.1005 a and ends 7 % high.
+  keeps within 0.1005 a and ends 7 % high (0.99 a against 0.92). That is not
+  inertia (results/reynolds_open_box20.txt and .png, session 31): at half the
+  rate it ends 9 % high (path 0.191 a), at 2x and 4x 27 and 32 % (inertia adds
+  above Re 0.0125). All four pass over the other disk on Stokes' path and
+  leave it above: the paths part at x_rel 2.5-3 a (gap 0.8-1.2 a, about
+  r_c), and y_rel then wiggles by ~0.05 a.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
@@ -381,65 +386,83 @@ def orbit_sensitivity(work):
     print("\n".join(lines), flush=True)
 
 
-# reynolds_study: the closed start (dx 0.2, SETUP) per box at these multiples
-# of the case's shear rate (Re = 0.0125 x the multiple) with the relaxation
-# time of each (4x: 4, the rest SETUP's 8), and the strains run; the case's
-# rate is the committed run (COMMITTED_CLOSED)
-RATE_RUNS = {40.0: ((0.5, 8.0), (2.0, 8.0), (4.0, 4.0)), 20.0: ((0.25, 8.0), (0.5, 8.0))}
-RATE_STRAINS = {40.0: 11.0, 20.0: 14.0}
-COMMITTED_CLOSED = {40.0: "closed_box40", 20.0: "closed"}
+# reynolds_study: per (start, box) the multiples of the case's shear rate
+# (Re = 0.0125 x the multiple) run at dx 0.2 with SETUP and the relaxation
+# time of each (4x: 4, the rest SETUP's 8), the strains run, and the committed
+# run that is the case's rate
+RATE_RUNS = {("closed", 40.0): ((0.5, 8.0), (2.0, 8.0), (4.0, 4.0)),
+             ("closed", 20.0): ((0.25, 8.0), (0.5, 8.0)),
+             ("open", 20.0): ((0.5, 8.0), (2.0, 8.0), (4.0, 4.0))}
+RATE_STRAINS = {("closed", 40.0): 11.0, ("closed", 20.0): 14.0, ("open", 20.0): TRAJECTORIES["open"][1]}
+COMMITTED_RUN = {("closed", 40.0): "closed_box40", ("closed", 20.0): "closed", ("open", 20.0): "open"}
+# the plot per start: figure size, (x limits, y limits) of the whole and of
+# the zoom, the zoom's title and aspect (the open exit is long and flat), the legend's place
+REYNOLDS_PANELS = {"closed": dict(size=(7.5, 9.0), whole=((-0.5, 4.5), (-1.0, 2.3)), zoom=((2.4, 4.0), (-0.5, 0.7)),
+                                  zoom_title="the turn", zoom_aspect="equal", legend="lower left"),
+                   "open": dict(size=(9.0, 7.5), whole=((-6.5, 7.5), (0.3, 2.5)), zoom=((2.0, 7.5), (0.6, 1.6)),
+                                zoom_title="the exit (the check: y_rel at the end)", zoom_aspect="auto",
+                                legend="upper left")}
 
 
-def reynolds_name(box, factor):
+def reynolds_suffix(start, box):
+    """of a reynolds_study's results files: none for the 40-box closed start (the first study)"""
+    return ("" if start == "closed" else f"_{start}") + ("" if (start, box) == ("closed", 40.0) else f"_box{box:g}")
+
+
+def reynolds_name(start, box, factor):
     """results file of a reynolds_study run's trajectory (without .dat)"""
-    return f"reynolds_box{box:g}_rate{factor:g}x"
+    return f"reynolds{'' if start == 'closed' else '_' + start}_box{box:g}_rate{factor:g}x"
 
 
-def reynolds_study(work, box=40.0, finished=None, committed=False):
-    """results/reynolds.txt (40-box) or reynolds_boxB.txt: does the fluid's
-    inertia slow the closed orbit? The closed start at dx 0.2 with the full
-    case's settings at RATE_RUNS' multiples of its shear rate (Re = 0.0125
-    times the multiple) and the committed run at the case's rate, each against
-    Stokes flow in the channel (full()'s checks; in strain units the reference
-    is the same for all), x_rel, y_rel every 2 strains, the trajectories as
-    results/reynolds_boxB_rateFx.dat and a plot (reynolds*.png). finished:
-    {multiple: centres.dat} of runs already made; committed: the others from
-    those results files; else each is run in work (and reused there). On one
-    core, 40-box: ~20 min at 4x, 25 min at 2x, 75 min at 0.5x; 20-box: 25 min
-    at 0.5x, 50 min at 0.25x."""
+def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed"):
+    """results/reynolds.txt (40-box closed start) or reynolds[_open]_boxB.txt:
+    does the fluid's inertia change the trajectory? The start (TRAJECTORIES)
+    at dx 0.2 with the full case's settings at RATE_RUNS' multiples of its
+    shear rate (Re = 0.0125 times the multiple) and the committed run at the
+    case's rate, each against Stokes flow in the channel (full()'s checks; in
+    strain units the reference is the same for all), x_rel, y_rel every 2
+    strains, the trajectories as results/reynolds[_open]_boxB_rateFx.dat and a
+    plot (reynolds*.png). finished: {multiple: centres.dat} of runs already
+    made; committed: the others from those results files; else each is run in
+    work (and reused there). On one core, closed 40-box: ~20 min at 4x, 25 min
+    at 2x, 75 min at 0.5x; 20-box: 25 min at 0.5x (closed or open), 50 min at
+    0.25x."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     finished = finished or {}
     os.makedirs(work, exist_ok=True)
-    offset, _ = TRAJECTORIES["closed"]
-    suffix = "" if box == 40.0 else f"_box{box:g}"
-    lines = [f"# two_disks (M1): the {box:g} x {box:g} box closed start, dx 0.2, pb auto, s_c = r_c/2, at multiples "
+    offset, _ = TRAJECTORIES[start]
+    study = (start, box)
+    suffix = reynolds_suffix(start, box)
+    lines = [f"# two_disks (M1): the {box:g} x {box:g} box {start} start, dx 0.2, pb auto, s_c = r_c/2, at multiples "
              f"of the case's shear rate {GAMMADOT:g} (Re = 0.0125 x the multiple), against Stokes flow in the same "
              "channel",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
-             f"two_disks.reynolds_study('W', box={box:g})\" (PYTHONPATH=tools; committed=True reports the "
+             f"two_disks.reynolds_study('W', box={box:g}{'' if start == 'closed' else f', start={start!r}'})\" "
+             "(PYTHONPATH=tools; committed=True reports the "
              "committed trajectories again)"]
     v = Verdicts()
-    every2 = np.arange(2.0, RATE_STRAINS[box] + 1e-9, 2.0)
+    every2 = np.arange(2.0, RATE_STRAINS[study] + 1e-9, 2.0)
     table = [f"# x_rel/a y_rel/a at strains {', '.join(f'{S:g}' for S in every2)} (Stokes in the channel last)"]
-    fig, (ax, zoom) = plt.subplots(2, 1, figsize=(7.5, 9.0))
-    runs = sorted(RATE_RUNS[box] + ((1.0, SETUP["relax"]),))
+    panels = REYNOLDS_PANELS[start]
+    fig, (ax, zoom) = plt.subplots(2, 1, figsize=panels["size"])
+    runs = sorted(RATE_RUNS[study] + ((1.0, SETUP["relax"]),))
     for factor, relax in runs:
         settings = dict(SETUP, relax=relax, box=box, gammadot=factor * GAMMADOT, tag=f"_box{box:g}_rate{factor:g}x")
-        from_file = COMMITTED_CLOSED[box] if factor == 1.0 else committed and reynolds_name(box, factor)
+        from_file = COMMITTED_RUN[study] if factor == 1.0 else committed and reynolds_name(start, box, factor)
         strain, r_sim = trajectory_of(factor, {} if factor == 1.0 else finished, from_file,
-                                      lambda: simulate(work, "closed", offset, RATE_STRAINS[box], **settings))
+                                      lambda: simulate(work, start, offset, RATE_STRAINS[study], **settings))
         # the runs share a start: a cache per length of run (its key checks the grid)
-        cache = os.path.join(work, f"confined_closed_box{box:g}_to{strain[-1]:.0f}.dat")
+        cache = os.path.join(work, f"confined_{start}_box{box:g}_to{strain[-1]:.0f}.dat")
         r_ref = confined_reference(r_sim[0], strain, box, cache=cache)
         name = f"Re {0.0125 * factor:g} (relax {relax:g}){', committed' if factor == 1.0 else ''}"
         compare(v, f"{NAME} reynolds", name, strain, r_sim, r_ref)
         at = [np.argmin(abs(strain - S)) for S in every2]
         table.append(f"#   {name:<31} " + "  ".join(f"{r_sim[k].real:.3f} {r_sim[k].imag:+.3f}" for k in at))
         if factor != 1.0:
-            with open(os.path.join(results_dir(NAME), reynolds_name(box, factor) + ".dat"), "w") as f:
-                f.write(f"# {box:g}-box closed start, dx 0.2, {factor:g} x the case's shear rate ({name}): strain  "
+            with open(os.path.join(results_dir(NAME), reynolds_name(start, box, factor) + ".dat"), "w") as f:
+                f.write(f"# {box:g}-box {start} start, dx 0.2, {factor:g} x the case's shear rate ({name}): strain  "
                         "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a\n")
                 for s, p, c in zip(strain, r_sim, r_ref):
                     f.write(f"{s:.5g} {p.real:.6g} {p.imag:.6g} {c.real:.6g} {c.imag:.6g}\n")
@@ -450,17 +473,19 @@ def reynolds_study(work, box=40.0, finished=None, committed=False):
         axis.plot(r_ref.real, r_ref.imag, "k--", lw=1.5, label="Stokes in the same channel")
         axis.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
         axis.axhline(0.0, color="0.6", lw=0.5)
-        axis.set_aspect("equal")
         axis.set_xlabel("x_rel / a (flow direction)")
         axis.set_ylabel("y_rel / a")
+    ax.set_aspect("equal")
+    zoom.set_aspect(panels["zoom_aspect"])
     table.append(f"#   {'Stokes':<31} " + "  ".join(f"{r_ref[k].real:.3f} {r_ref[k].imag:+.3f}" for k in at))
-    ax.set_xlim(-0.5, 4.5)
-    ax.set_ylim(-1.0, 2.3)
-    ax.set_title(f"M1 closed start, {box:g} x {box:g} box, dx 0.2: the turn against the Reynolds number", fontsize=9)
-    ax.legend(fontsize=7, loc="lower left")
-    zoom.set_xlim(2.4, 4.0)
-    zoom.set_ylim(-0.5, 0.7)
-    zoom.set_title("the turn", fontsize=8)
+    ax.set_xlim(*panels["whole"][0])
+    ax.set_ylim(*panels["whole"][1])
+    ax.set_title(f"M1 {start} start, {box:g} x {box:g} box, dx 0.2: the trajectory against the Reynolds number",
+                 fontsize=9)
+    ax.legend(fontsize=7, loc=panels["legend"])
+    zoom.set_xlim(*panels["zoom"][0])
+    zoom.set_ylim(*panels["zoom"][1])
+    zoom.set_title(panels["zoom_title"], fontsize=8)
     save_png(fig, os.path.join(results_dir(NAME), f"reynolds{suffix}.png"))
     lines += v.lines + table
     with open(os.path.join(results_dir(NAME), f"reynolds{suffix}.txt"), "w") as f:
