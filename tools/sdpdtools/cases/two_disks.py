@@ -51,7 +51,9 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   rate it ends 9 % high (path 0.191 a), at 2x and 4x 27 and 32 % (inertia adds
   above Re 0.0125). All four pass over the other disk on Stokes' path and
   leave it above: the paths part at x_rel 2.5-3 a (gap 0.8-1.2 a, about
-  r_c), and y_rel then wiggles by ~0.05 a.
+  r_c), and y_rel then wiggles by ~0.05 a. Without fix lubricate/split
+  (results/open_nolub.dat) it ends 4.9 % high, coming to 0.107 a instead of
+  Stokes' 0.186 a: the correction carries a third of the excess.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
