@@ -406,14 +406,19 @@ REYNOLDS_PANELS = {"closed": dict(size=(7.5, 9.0), whole=((-0.5, 4.5), (-1.0, 2.
                                 legend="upper left")}
 
 
+def reynolds_start(start):
+    """of reynolds_study's results file names: the start unless the closed one (the first study)"""
+    return "" if start == "closed" else f"_{start}"
+
+
 def reynolds_suffix(start, box):
-    """of a reynolds_study's results files: none for the 40-box closed start (the first study)"""
-    return ("" if start == "closed" else f"_{start}") + ("" if (start, box) == ("closed", 40.0) else f"_box{box:g}")
+    """of reynolds_study's report and plot: none for the 40-box closed start (the first study)"""
+    return reynolds_start(start) + ("" if (start, box) == ("closed", 40.0) else f"_box{box:g}")
 
 
 def reynolds_name(start, box, factor):
     """results file of a reynolds_study run's trajectory (without .dat)"""
-    return f"reynolds{'' if start == 'closed' else '_' + start}_box{box:g}_rate{factor:g}x"
+    return f"reynolds{reynolds_start(start)}_box{box:g}_rate{factor:g}x"
 
 
 def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed"):
@@ -442,8 +447,7 @@ def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed
              "channel",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
              f"two_disks.reynolds_study('W', box={box:g}{'' if start == 'closed' else f', start={start!r}'})\" "
-             "(PYTHONPATH=tools; committed=True reports the "
-             "committed trajectories again)"]
+             "(PYTHONPATH=tools; committed=True reports the committed trajectories again)"]
     v = Verdicts()
     every2 = np.arange(2.0, RATE_STRAINS[study] + 1e-9, 2.0)
     table = [f"# x_rel/a y_rel/a at strains {', '.join(f'{S:g}' for S in every2)} (Stokes in the channel last)"]
