@@ -33,10 +33,12 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   resolution acts at every Re: at dx 0.2 the disks pass each other too
   slowly (x_rel at strain 4 is 0.14-0.16 a behind Stokes' in the 20- and
   40-box from Re 0.003 to 0.025; in the 12-box at Re 0.05 0.19 a behind at
-  dx 0.2, 0.06 a ahead at dx 0.1). Whether that makes the orbit small and
-  early at Re -> 0, so that half the rate passes by the two cancelling, is
-  open: a 40-box run at a quarter of the rate (~3-4 h on one core) would
-  tell.
+  dx 0.2, 0.06 a ahead at dx 0.1). That makes the orbit small and early at
+  Re -> 0, so half the rate passes by the two cancelling: at a quarter of
+  the rate (session 31, run in parts, stopped at strain 8, not yet in
+  RATE_RUNS) the start crosses at strain 7.41, x_rel 2.88 a (-4.5 %, -3.3 %),
+  path 0.1006 a so far; the crossing moves monotonically with Re, (7.41,
+  2.88), (7.96, 3.01), (10.29, 3.07) at 0.25, 0.5, 1x, Stokes' (7.77, 2.98).
 - 20 x 20 box (results/reynolds_box20.txt and .png, session 30): its Stokes
   orbit crawls across y_rel = 0 at strain 12.6 and x_rel 3.53 a, within
   0.08 a of it from strain 10 on. The runs at a quarter, half and the full
