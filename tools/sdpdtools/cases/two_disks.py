@@ -35,7 +35,7 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   40-box from Re 0.003 to 0.025; in the 12-box at Re 0.05 0.19 a behind at
   dx 0.2, 0.06 a ahead at dx 0.1). That makes the orbit small and early at
   Re -> 0, so half the rate passes by the two cancelling: at a quarter of
-  the rate (session 31, run in parts, stopped at strain 8, not yet in
+  the rate (session 31, run in parts, stopped at strain 9.05, not yet in
   RATE_RUNS) the start crosses at strain 7.41, x_rel 2.88 a (-4.5 %, -3.3 %),
   path 0.1006 a so far; the crossing moves monotonically with Re, (7.41,
   2.88), (7.96, 3.01), (10.29, 3.07) at 0.25, 0.5, 1x, Stokes' (7.77, 2.98).
