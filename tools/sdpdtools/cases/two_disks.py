@@ -54,8 +54,9 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   above Re 0.0125). All four pass over the other disk on Stokes' path and
   leave it above: the paths part at x_rel 2.5-3 a (gap 0.8-1.2 a, about
   r_c), and y_rel then wiggles by ~0.05 a. Without fix lubricate/split
-  (results/open_nolub.dat) it ends 4.9 % high, coming to 0.107 a instead of
-  Stokes' 0.186 a: the correction carries a third of the excess.
+  (lubrication_off_study, results/open_nolub.txt) it ends 4.9 % high, coming
+  to 0.107 a (with it 0.195 a, Stokes in the channel 0.209 a): the
+  correction carries a third of the excess.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
@@ -252,6 +253,15 @@ def read_committed(name):
     return rows[:, 0], rows[:, 1] + 1j * rows[:, 2]
 
 
+def write_trajectory(name, header, strain, *paths):
+    """results/NAME.dat: one header line, then per strain x_rel y_rel of each
+    path (complex c2 - c1; the simulation's first, as read_committed reads it)"""
+    with open(os.path.join(results_dir(NAME), f"{name}.dat"), "w") as f:
+        f.write(f"# {header}\n")
+        for k, s in enumerate(strain):
+            f.write(f"{s:.5g} " + " ".join(f"{p[k].real:.6g} {p[k].imag:.6g}" for p in paths) + "\n")
+
+
 def trajectory_of(key, finished, committed_name, run_it):
     """strain and c2 - c1 of one of a study's runs: from finished[key] (its
     centres.dat) if there, else from results/committed_name.dat if a name is
@@ -294,11 +304,8 @@ def full(work, v, runs=None, committed=False):
         r_ref = confined_reference(r_sim[0], strain, kw["box"],
                                    cache=os.path.join(work, f"confined_{name}.dat"))
         compare(v, NAME, name, strain, r_sim, r_ref, r_free)
-        with open(os.path.join(out_dir, f"{name}.dat"), "w") as f:
-            f.write(f"# {label}: strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes, unbounded)  "
-                    "x_rel y_rel (Stokes in the same channel), units of a\n")
-            for s, p, q, c in zip(strain, r_sim, r_free, r_ref):
-                f.write(f"{s:.5g} {p.real:.6g} {p.imag:.6g} {q.real:.6g} {q.imag:.6g} {c.real:.6g} {c.imag:.6g}\n")
+        write_trajectory(name, f"{label}: strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes, unbounded)  "
+                         "x_rel y_rel (Stokes in the same channel), units of a", strain, r_sim, r_free, r_ref)
         for axis in (ax, zoom):
             line, = axis.plot(r_sim.real, r_sim.imag, "o", ms=1.5, label=f"{name.split('_')[0]}: SDPD, {label}")
             axis.plot(r_ref.real, r_ref.imag, "-", lw=1.2, color=line.get_color())
@@ -349,6 +356,41 @@ def boundary_pressure_study(work, finished=None):
 
 # starting offsets y0/a for orbit_sensitivity: the case's 2.1 and just above
 SENSITIVITY_Y0 = (2.1, 2.105, 2.11)
+
+
+def lubrication_off_study(work, committed=False):
+    """results/open_nolub.txt and .dat: how much of the open exit's excess is
+    fix lubricate/split's? The committed open run (20-box, dx 0.2, SETUP, the
+    case's rate) and the same run without the fix (lub no; ~25 min on one
+    core, run in work and reused there, or with committed from
+    results/open_nolub.dat), each against Stokes flow in the channel (full()'s
+    checks) and with the smallest gap between the disks."""
+    offset, nstrain = TRAJECTORIES["open"]
+    lines = ["# two_disks (M1): the 20-box open start, dx 0.2, SETUP, the case's rate, with and without "
+             "fix lubricate/split, against Stokes flow in the same channel",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
+             "two_disks.lubrication_off_study('W')\" (PYTHONPATH=tools; committed=True reports the committed "
+             "trajectory again)"]
+    os.makedirs(work, exist_ok=True)
+    v = Verdicts()
+    gaps = []
+    for name, label in (("open", "with the fix (committed)"), ("open_nolub", "lub no")):
+        strain, r_sim = trajectory_of(
+            name, {}, (name == "open" or committed) and name,
+            lambda: simulate(work, "open", offset, nstrain, tag="_box20_nolub", **dict(SETUP, lub="no")))
+        r_ref = confined_reference(r_sim[0], strain, 20.0,
+                                   cache=os.path.join(work, f"confined_open_box20_to{strain[-1]:.0f}.dat"))
+        compare(v, f"{NAME} lubrication off", label, strain, r_sim, r_ref)
+        gaps.append(f"#   {label:<25} smallest gap {np.min(abs(r_sim)) - 2.0:.3f} a")
+        if name == "open_nolub":
+            write_trajectory(name, "20-box open start, dx 0.2, SETUP, the case's rate, lub no (no fix "
+                             "lubricate/split): strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes in the "
+                             "same channel), units of a", strain, r_sim, r_ref)
+    gaps.append(f"#   {'Stokes in the channel':<25} smallest gap {np.min(abs(r_ref)) - 2.0:.3f} a")
+    lines += v.lines + gaps
+    with open(os.path.join(results_dir(NAME), "open_nolub.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines), flush=True)
 
 
 def orbit_sensitivity(work):
@@ -469,11 +511,10 @@ def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed
         at = [np.argmin(abs(strain - S)) for S in every2]
         table.append(f"#   {name:<31} " + "  ".join(f"{r_sim[k].real:.3f} {r_sim[k].imag:+.3f}" for k in at))
         if factor != 1.0:
-            with open(os.path.join(results_dir(NAME), reynolds_name(start, box, factor) + ".dat"), "w") as f:
-                f.write(f"# {box:g}-box {start} start, dx 0.2, {factor:g} x the case's shear rate ({name}): strain  "
-                        "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a\n")
-                for s, p, c in zip(strain, r_sim, r_ref):
-                    f.write(f"{s:.5g} {p.real:.6g} {p.imag:.6g} {c.real:.6g} {c.imag:.6g}\n")
+            write_trajectory(reynolds_name(start, box, factor),
+                             f"{box:g}-box {start} start, dx 0.2, {factor:g} x the case's shear rate ({name}): strain  "
+                             "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a",
+                             strain, r_sim, r_ref)
         for axis in (ax, zoom):
             axis.plot(r_sim.real, r_sim.imag, "-", lw=1.2, label=f"SDPD, {name}")
     t = np.linspace(0, 2 * np.pi, 200)
