@@ -35,10 +35,11 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   40-box from Re 0.003 to 0.025; in the 12-box at Re 0.05 0.19 a behind at
   dx 0.2, 0.06 a ahead at dx 0.1). That makes the orbit small and early at
   Re -> 0, so half the rate passes by the two cancelling: at a quarter of
-  the rate (session 31, run in parts, stopped at strain 9.05, not yet in
-  RATE_RUNS) the start crosses at strain 7.41, x_rel 2.88 a (-4.5 %, -3.3 %),
-  path 0.1006 a so far; the crossing moves monotonically with Re, (7.41,
-  2.88), (7.96, 3.01), (10.29, 3.07) at 0.25, 0.5, 1x, Stokes' (7.77, 2.98).
+  the rate (sessions 30-32, run in parts) the start crosses at strain 7.41,
+  x_rel 2.88 a (-4.5 %, -3.3 %), path 0.1006 a to there and 0.348 a to
+  strain 11 (the orbit comes back inside Stokes'); the crossing moves
+  monotonically with Re, (7.41, 2.88), (7.96, 3.01), (10.29, 3.07) at 0.25,
+  0.5, 1x, Stokes' (7.77, 2.98).
 - 20 x 20 box (results/reynolds_box20.txt and .png, session 30): its Stokes
   orbit crawls across y_rel = 0 at strain 12.6 and x_rel 3.53 a, within
   0.08 a of it from strain 10 on. The runs at a quarter, half and the full
@@ -354,6 +355,68 @@ def boundary_pressure_study(work, finished=None):
         f.write("\n".join(lines + v.lines) + "\n")
 
 
+# a closed start deeper in the closed band (design question 11): from
+# (0, 2.05 a) Stokes' orbit crosses y_rel = 0 at strain 4.7-5.0 with a
+# smallest gap of 0.043-0.05 a, and its crossing moves 3 % for +0.24 % in y0
+# (the case's (0, 2.1 a): 6.8 %); the boxes run at dx 0.2 and the strains
+DEEP_START = (0.0, 2.05)
+DEEP_BOXES = (20.0, 40.0)
+DEEP_STRAINS = 8.0
+
+
+def deep_start_study(work, finished=None, committed=False):
+    """results/deep_start.txt and .png, deep_start_boxB.dat: the closed start
+    DEEP_START at dx 0.2 with the full case's settings (SETUP, the case's
+    rate) in the 20- and 40-box, each against Stokes flow in its channel with
+    full()'s checks and the smallest gap. finished: {box: centres.dat} of runs
+    already made; committed: the others from the results .dat; else each is
+    run in work (and reused there). On one core ~15 min (20-box), ~50 min
+    (40-box)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    finished = finished or {}
+    os.makedirs(work, exist_ok=True)
+    lines = [f"# two_disks (M1): the closed start {DEEP_START} a, dx 0.2, SETUP, the case's rate, "
+             "against Stokes flow in the same channel",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
+             "two_disks.deep_start_study('W')\" (PYTHONPATH=tools; committed=True reports the committed "
+             "trajectories again)"]
+    v = Verdicts()
+    gaps = []
+    fig, ax = plt.subplots(figsize=(7.5, 6.0))
+    for box in DEEP_BOXES:
+        name = f"deep_start_box{box:g}"
+        strain, r_sim = trajectory_of(box, finished, committed and name,
+                                      lambda: simulate(work, "closed", DEEP_START, DEEP_STRAINS, box=box,
+                                                       tag=f"_box{box:g}_deep", **SETUP))
+        r_ref = confined_reference(r_sim[0], strain, box,
+                                   cache=os.path.join(work, f"confined_deep_box{box:g}_to{strain[-1]:.0f}.dat"))
+        compare(v, f"{NAME} deep start", f"box {box:g}", strain, r_sim, r_ref)
+        gaps.append(f"#   box {box:g}: smallest gap {np.min(abs(r_sim)) - 2.0:.3f} a (Stokes in the channel "
+                    f"{np.min(abs(r_ref)) - 2.0:.3f} a)")
+        write_trajectory(name, f"{box:g}-box closed start {DEEP_START}, dx 0.2, SETUP, the case's rate: strain  "
+                         "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a",
+                         strain, r_sim, r_ref)
+        line, = ax.plot(r_sim.real, r_sim.imag, "o", ms=1.5, label=f"SDPD, box {box:g}")
+        ax.plot(r_ref.real, r_ref.imag, "-", lw=1.2, color=line.get_color(), label=f"Stokes, box {box:g} channel")
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
+    ax.axhline(0.0, color="0.6", lw=0.5)
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.5, 3.0)
+    ax.set_ylim(-1.5, 2.3)
+    ax.set_xlabel("x_rel / a (flow direction)")
+    ax.set_ylabel("y_rel / a")
+    ax.set_title(f"M1 closed start {DEEP_START} a, dx 0.2: trajectory against Stokes in each channel", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    save_png(fig, os.path.join(results_dir(NAME), "deep_start.png"))
+    lines += v.lines + gaps
+    with open(os.path.join(results_dir(NAME), "deep_start.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines), flush=True)
+
+
 # starting offsets y0/a for orbit_sensitivity: the case's 2.1 and just above
 SENSITIVITY_Y0 = (2.1, 2.105, 2.11)
 
@@ -436,7 +499,7 @@ def orbit_sensitivity(work):
 # (Re = 0.0125 x the multiple) run at dx 0.2 with SETUP and the relaxation
 # time of each (4x: 4, the rest SETUP's 8), the strains run, and the committed
 # run that is the case's rate
-RATE_RUNS = {("closed", 40.0): ((0.5, 8.0), (2.0, 8.0), (4.0, 4.0)),
+RATE_RUNS = {("closed", 40.0): ((0.25, 8.0), (0.5, 8.0), (2.0, 8.0), (4.0, 4.0)),
              ("closed", 20.0): ((0.25, 8.0), (0.5, 8.0)),
              ("open", 20.0): ((0.5, 8.0), (2.0, 8.0), (4.0, 4.0))}
 RATE_STRAINS = {("closed", 40.0): 11.0, ("closed", 20.0): 14.0, ("open", 20.0): TRAJECTORIES["open"][1]}
@@ -476,8 +539,8 @@ def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed
     plot (reynolds*.png). finished: {multiple: centres.dat} of runs already
     made; committed: the others from those results files; else each is run in
     work (and reused there). On one core, closed 40-box: ~20 min at 4x, 25 min
-    at 2x, 75 min at 0.5x; 20-box: 25 min at 0.5x (closed or open), 50 min at
-    0.25x."""
+    at 2x, 75 min at 0.5x, ~3 h at 0.25x (simulate_in_parts); 20-box: 25 min
+    at 0.5x (closed or open), 50 min at 0.25x."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
