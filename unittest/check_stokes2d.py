@@ -5,7 +5,10 @@
   between the collocation points to 1e-4, the velocities converge with the number
   of terms, and far apart they move with the undisturbed flow;
 - near contact on the extensional axis the pair separates at a speed ~ gap^(3/2)
-  (squeeze lubrication of two cylinders: force ~ gap^(-3/2) against an O(1) strain force).
+  (squeeze lubrication of two cylinders: force ~ gap^(-3/2) against an O(1) strain force);
+- two disks squeezed together: the force tends to the near-field form of fix lubricate/split;
+- two disks sliding past each other: force and torque grow as 2 pi (a/s)^(1/2) near contact,
+  and far apart the held torque is the free rotation's.
 Prints "stokes2d: OK" when all hold."""
 import math
 import sys
@@ -54,5 +57,26 @@ F = stokes2d.squeeze_force(0.02)
 expect(abs(F / near(0.02) - 1) < 0.006, f"squeeze at gap 0.02: {F:.6g} vs near field {near(0.02):.6g}")
 expect(stokes2d.squeeze_force(0.5) < stokes2d.squeeze_force(0.3) < stokes2d.squeeze_force(0.1),
        "squeeze force grows as the gap closes")
+
+# sliding: two non-rotating disks moving at +-1 across their line of centres.
+# The gap's Couette stress eta 2V/h, h = s + y^2/a, integrates to 2 pi eta V
+# (a/s)^(1/2) on each (no pressure: the surfaces' mean velocity is zero), and
+# its torque on disk 1 to -a times that; the next terms are O(1), so the slope
+# in (a/s)^(1/2) between two small gaps is the leading coefficient.
+F, T, res = stokes2d.slide_force(0.1)
+F2, T2, _ = stokes2d.slide_force(0.1, nterms=2 * int(max(30, 20 / 0.1 ** 0.5)))
+expect(res < 1e-6 and abs(F2 - F) < 1e-9 * F and abs(T2 - T) < 1e-9 * abs(T),
+       f"slide at gap 0.1: residual {res:.2g}, more terms {F2 - F:.2g} (force), {T2 - T:.2g} (torque)")
+(Fa, Ta, _), (Fb, Tb, _) = stokes2d.slide_force(0.02), stokes2d.slide_force(0.01)
+slope_F = (Fb - Fa) / (0.01 ** -0.5 - 0.02 ** -0.5)
+slope_T = -(Tb - Ta) / (0.01 ** -0.5 - 0.02 ** -0.5)
+expect(abs(slope_F / (2 * math.pi) - 1) < 0.01 and abs(slope_T / (2 * math.pi) - 1) < 0.01,
+       f"slide near contact: d/d(a/s)^1/2 of the force {slope_F:.4f}, of -torque {slope_T:.4f} (2 pi)")
+# far apart, holding a disk still takes the torque 4 pi eta a^2 Omega of the
+# rotation Omega it has when free (the other disk's flow turns it)
+_, T_held, _, _ = stokes2d.opposed_pair(30.0, 1j, "held")
+_, _, Om_free, _ = stokes2d.opposed_pair(30.0, 1j, "free")
+expect(abs(T_held / (4 * math.pi * Om_free) - 1) < 0.005,
+       f"slide at gap 30: held torque {T_held:.5g} vs 4 pi Omega_free {4 * math.pi * Om_free:.5g}")
 
 finish("stokes2d")

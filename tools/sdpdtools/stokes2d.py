@@ -125,22 +125,34 @@ def _stokeslet(z, c, a):
     return [2 * np.log(abs(zeta)) - ratio, 2j * np.log(abs(zeta)) + 1j * ratio]
 
 
-def squeeze_force(gap, radius=1.0, nterms=None, npoints=None, residual=False):
-    """Two equal disks approaching each other along x at unit speed each (relative
-    speed 2) in unbounded fluid at rest, free to rotate: the force on each
-    (along the line of centres, against the motion), in units of eta V. The
-    disks carry equal and opposite Stokeslets (log terms), so the flow decays at
-    infinity; symmetry gives A_2 = -A_1. With residual=True also the largest
-    no-slip error between the collocation points, relative to V."""
+def _rotlet(z, c, a):
+    """Velocity of a unit imaginary B_1 of disk c at points z: psi = i zeta^-1, a
+    2D rotlet; on the disk it is the rigid rotation Omega = -1/a, and the fluid
+    turns the disk with the torque 4 pi eta a per unit coefficient."""
+    return -1j / np.conj((z - c) / a)
+
+
+def opposed_pair(gap, direction, rotation="free", radius=1.0, nterms=None, npoints=None):
+    """Two equal disks at -d/2 and +d/2 on the x axis moving at unit speed in
+    opposite directions, disk 1 along direction (complex: 1 the squeeze, 1j
+    sliding past each other), disk 2 against it, in unbounded fluid at rest;
+    rotation "free" (torque-free) or "held" (not rotating). The disks carry
+    equal and opposite Stokeslets (log terms), so the flow decays at infinity;
+    symmetry gives A_2 = -A_1. Returns the force on disk 1 against its motion,
+    the torque on it (counter-clockwise; 0 when free) and its rotation rate
+    (0 when held), in units of eta V, eta V a and V/a, and the largest no-slip
+    error between the collocation points relative to V."""
     if gap <= 0:
         raise ValueError(f"stokes2d: overlapping disks (gap {gap:g})")
+    if rotation not in ("free", "held"):
+        raise ValueError(f"stokes2d: rotation must be free or held, got {rotation!r}")
     nterms = nterms or int(min(400, max(30, 20 * (radius / gap) ** 0.5)))
     npoints = npoints or 4 * nterms + 8
     d = 2 * radius + gap
     centres = np.array([-d / 2, d / 2], dtype=complex)
-    speeds = np.array([1.0, -1.0])
+    speeds = np.array([1.0, -1.0]) * direction
     per_disk = 4 * nterms - 2
-    nunk = 2 * per_disk + 2 + 2          # multipoles, Re/Im A_1 (A_2 = -A_1), Omega_1, Omega_2
+    nunk = 2 * per_disk + 2 + 2          # multipoles, Re/Im A_1 (A_2 = -A_1), Omega_k or rotlet_k
 
     def block(k, theta):
         """Fluid minus rigid velocity of every unknown at angles theta on disk k."""
@@ -151,7 +163,10 @@ def squeeze_force(gap, radius=1.0, nterms=None, npoints=None, residual=False):
             sign = 1.0 if m == 0 else -1.0
             for col, values in enumerate(_stokeslet(z, centres[m], radius)):
                 out[:, 2 * per_disk + col] += sign * values
-        out[:, 2 * per_disk + 2 + k] = -1j * (z - centres[k])    # -i Omega_k (z - c_k)
+            if rotation == "held":
+                out[:, 2 * per_disk + 2 + m] = _rotlet(z, centres[m], radius)
+        if rotation == "free":
+            out[:, 2 * per_disk + 2 + k] = -1j * (z - centres[k])    # -i Omega_k (z - c_k)
         return out
 
     theta = 2 * np.pi * (np.arange(npoints) + 0.5) / npoints
@@ -159,10 +174,30 @@ def squeeze_force(gap, radius=1.0, nterms=None, npoints=None, residual=False):
     b = np.concatenate([np.full(npoints, speeds[k], dtype=complex) for k in range(2)])
     sol, *_ = np.linalg.lstsq(np.vstack([M.real, M.imag]), np.concatenate([b.real, b.imag]), rcond=None)
     # disk 1 exerts -8 pi eta A_1 on the fluid, so the fluid pushes it with
-    # 8 pi eta A_1: against its motion (+x), hence -8 pi Re A_1 > 0
-    force = -8 * np.pi * sol[2 * per_disk]
-    if not residual:
-        return force
+    # 8 pi eta A_1; against its motion: -8 pi (A_1 conj(direction)).real
+    a1 = sol[2 * per_disk] + 1j * sol[2 * per_disk + 1]
+    force = -8 * np.pi * (a1 * np.conj(direction)).real
+    held = rotation == "held"
+    torque = 4 * np.pi * radius * sol[2 * per_disk + 2] if held else 0.0
+    omega = 0.0 if held else sol[2 * per_disk + 2]
     fine = 2 * np.pi * np.arange(2000) / 2000
     worst = max(float(np.max(abs(block(k, fine) @ sol - speeds[k]))) for k in range(2))
-    return force, worst
+    return force, torque, omega, worst
+
+
+def squeeze_force(gap, radius=1.0, nterms=None, npoints=None, residual=False):
+    """Two equal disks approaching each other along x at unit speed each (relative
+    speed 2) in unbounded fluid at rest, free to rotate: the force on each
+    (along the line of centres, against the motion), in units of eta V
+    (opposed_pair). With residual=True also the largest no-slip error between
+    the collocation points, relative to V."""
+    force, _, _, worst = opposed_pair(gap, 1.0, "free", radius, nterms, npoints)
+    return (force, worst) if residual else force
+
+
+def slide_force(gap, radius=1.0, nterms=None, npoints=None):
+    """Two equal disks on the x axis sliding past each other along y at unit
+    speed each (relative speed 2), not rotating: (force against the motion,
+    torque on disk 1, no-slip error) of opposed_pair, units eta V and eta V a."""
+    force, torque, _, worst = opposed_pair(gap, 1j, "held", radius, nterms, npoints)
+    return force, torque, worst

@@ -1,0 +1,147 @@
+"""B4's shear half in 2D: two disks sliding past each other, SPH alone against
+the exact Stokes force on two non-rotating disks sliding past each other.
+
+fix lubricate/split corrects only the squeeze (method.md section 3: "shear and
+rotation are left to SPH (their divergence is logarithmic ...)"). That holds
+in 3D (slide3d: SPH alone within 3.3 % of Jeffrey & Onishi down to r_c/4). In
+2D the sliding resistance of two cylinders diverges faster, as
+2 pi eta W (a/s)^(1/2) (the gap's Couette stress; stokes2d.slide_force, which
+tends to it, ratio 0.53 at s = 0.01 a), and the torque with it (-a F near
+contact). This case measures how far down SPH alone carries both.
+
+in.slide2d, with squeeze2d's fluid (a = 1, eta 10, c 20, the pair's default
+beta_max 1.5, h = 1.5 dx, r_c = 3 h): the disks move at +-W (Re = 2 rho W a /
+eta = 0.1) across their line of centres, not rotating, from an offset OFFSET
+a apart across it; the force and the torque on each when they pass (offset 0,
+interpolated) are the sliding resistance at that gap. Reference: the exact
+unbounded Stokes force and torque (stokes2d.opposed_pair, multipoles with
+Stokeslets and rotlets, no-slip error below 1e-9). Periodic images: every
+gap at dx 0.2 in the 40 x 28 box (and, for the images, the 20 x 14 box of
+squeeze2d, where they lower the force by 7 % at s = 2 a); dx 0.1 in the 20 x
+14 box only (~5 min a gap), read beside the dx 0.2 pair of boxes.
+
+Checks (validation.md B4, "SPH alone follows theory down to ... r_c/4
+(shear)"): the sliding force of SPH alone at dx 0.2 in the wide box within
+5 % of the exact one at s = 2 a ... r_c/4. Printed: the torque, the small box,
+dx 0.1. Cost: ~25 min on one core (dx 0.1 ~5 min a gap, the rest 0.5-2 min).
+
+Measured (session 32, results/; 2 PASS / 3 FAIL): SPH alone at dx 0.2 is
+within 5 % of the exact sliding force at s = 2 and 1 a (+0.2 %, -3.8 %), then
+falls behind its (a/s)^1/2 growth: -8 % at 0.5 a, -13 % at 0.3 a, -18.5 % at
+r_c/4, -36 % at 0.1 a, -51 % at 0.05 a (below ~0.1 a it hardly grows: the gap
+holds no fluid particle). dx 0.1: -3 % at 2 a, -9 % at 0.225 a, -21 % at
+0.1 a, so it converges. The torque is 24 % low already at 1-2 a (dx 0.1:
+17 %), 37 % at r_c/4 and 56 % at 0.1 a; the held disk's torque in uniform
+shear is within 2.5 % (torque2d), so this is the neighbour's non-uniform flow.
+Unsteadiness: the pass at s = 1 a from an offset of 1 a instead of 2 (the
+quick form) gives +2.4 %, at 0.5 a from 4 a instead of 2 -4 % (wide box);
+at 2 a, Re 0.01 instead of 0.1 changes the force by -1.1 % and the torque by
++2.4 % (small box). The 20 x 14 box lowers the force by 5.5 % (2 a) to 1.6 %
+(0.05 a).
+"""
+import math
+import os
+import subprocess
+
+import numpy as np
+
+from ..lammps import TOP, run, read_fix_ave_time
+from ..report import results_dir, save_png
+from .. import stokes2d
+
+NAME = "slide2d"
+SUMMARY = "two disks sliding past each other: SPH alone vs the exact 2D Stokes force and torque"
+SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.slide2d")
+BUILDER = os.path.join(TOP, "tools", "build_suspension")
+OFFSET = 2.0
+SMALL_BOX, WIDE_BOX = (20.0, 14.0), (40.0, 28.0)
+GAPS = (2.0, 1.0, 0.5, 0.3, 0.225, 0.1, 0.05)     # 0.225 = r_c/4 at dx 0.2
+FINE_GAPS = (2.0, 0.225, 0.1)                      # dx 0.1, small box
+CHECK_DOWN_TO = 0.225
+
+
+def rc(dx):
+    return 4.5 * dx
+
+
+def slide_run(work, box, s, dx=0.2, offset=OFFSET, nprocs=1, Re=0.1):
+    """One pass at gap s (a finished run is reused): (F/(eta W), torque on
+    disk 1/(eta W a)) when the disks pass each other"""
+    wd = os.path.join(work, f"{box[0]:g}x{box[1]:g}_dx{dx:g}_s{s:g}_o{offset:g}" + (f"_Re{Re:g}" if Re != 0.1 else ""))
+    os.makedirs(wd, exist_ok=True)
+    data = os.path.join(wd, "data.slide")
+    x0, y0 = 0.5 * box[0] - 1.0 - 0.5 * s, 0.5 * box[1]
+    subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", *map(str, box), "--dx", str(dx),
+                    "--rc", f"{rc(dx):.10g}", "--radius", "1", "-o", data,
+                    "--at", str(x0), str(y0 - 0.5 * offset), "--at", str(box[0] - x0), str(y0 + 0.5 * offset)],
+                   check=True, capture_output=True)
+    run(SCRIPT, wd, dict(data=data, dx=dx, offset=offset, **({"Re": Re} if Re != 0.1 else {})), nprocs=nprocs,
+        reuse=True)
+    rows = read_fix_ave_time(os.path.join(wd, "slide.dat"))
+    offsets, gaps, lam, torque = rows[:, 1], rows[:, 2], rows[:, 4], rows[:, 5]
+    at_crossing = lambda y: float(np.interp(0.0, offsets[::-1], y[::-1]))
+    if abs(at_crossing(gaps) - s) > 1e-3 * max(s, 1.0):
+        raise RuntimeError(f"{NAME}: the gap at the crossing is {at_crossing(gaps)}, not {s}")
+    return at_crossing(lam), at_crossing(torque)
+
+
+def quick(work, v):
+    """One pass at s = 1 a in the wide box at dx 0.2 from an offset of 1 a
+    (~1 min), against the exact force, 5 %."""
+    lam, _ = slide_run(work, WIDE_BOX, 1.0, offset=1.0)
+    v.check(NAME + "-quick", lam, stokes2d.slide_force(1.0)[0], 5.0,
+            what="sliding force/(eta W) at s = 1 a, SPH alone, dx 0.2, box 40x28, vs exact 2D Stokes")
+
+
+def full(work, v):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    exact = {s: stokes2d.slide_force(s)[:2] for s in GAPS}
+    wide = {s: slide_run(work, WIDE_BOX, s) for s in GAPS}
+    small = {s: slide_run(work, SMALL_BOX, s) for s in GAPS}
+    fine = {s: slide_run(work, SMALL_BOX, s, dx=0.1) for s in FINE_GAPS}
+    rows = []
+    for s in GAPS:
+        (F, T), (lam, tq) = exact[s], wide[s]
+        if s >= CHECK_DOWN_TO - 1e-12:
+            what = "r_c/4" if abs(s - rc(0.2) / 4) < 1e-12 else f"{s:g} a"
+            v.check(NAME, lam, F, 5.0, what=f"sliding force/(eta W) at s = {what}, SPH alone, dx 0.2, box 40x28, "
+                    "vs exact 2D Stokes (unbounded)")
+        extra = (f"; dx 0.1, box 20x14: force {fine[s][0] / F:.3f}, torque {fine[s][1] / T:.3f}" if s in fine else "")
+        print(f"{NAME} s = {s:g} a: exact force {F:.4f}, torque {T:.4f}; SPH alone / exact, dx 0.2: box 40x28 force "
+              f"{lam / F:.3f}, torque {tq / T:.3f}; box 20x14 force {small[s][0] / F:.3f}, torque "
+              f"{small[s][1] / T:.3f}{extra} (information)", flush=True)
+        rows.append((s, F, T, lam, tq, small[s][0], small[s][1], *(fine[s] if s in fine else (math.nan,) * 2)))
+    out_dir = results_dir(NAME)
+    with open(os.path.join(out_dir, "slide2d.dat"), "w") as f:
+        f.write("# gap/a  exact: F/(eta W) T/(eta W a)  SPH alone dx 0.2 box 40x28: F T  dx 0.2 box 20x14: F T  "
+                "dx 0.1 box 20x14: F T (nan: not run); T the torque on disk 1 (moving +y, the other at +x)\n")
+        for row in rows:
+            f.write(" ".join(f"{x:.6g}" for x in row) + "\n")
+    rows = np.array(rows)
+    fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
+    s_th = np.geomspace(0.02, 2.0, 40)
+    th = np.array([stokes2d.slide_force(s)[:2] for s in s_th])
+    ax.loglog(s_th, th[:, 0], "k-", lw=2, label="force, exact 2D Stokes")
+    ax.loglog(s_th, -th[:, 1], "k--", lw=1.5, label="-torque, exact")
+    ax.loglog(s_th, 2 * math.pi / np.sqrt(s_th), "k:", label="near field 2 pi (a/s)^1/2")
+    ax.loglog(rows[:, 0], rows[:, 3], "bo", label="force, SPH alone dx 0.2 (box 40x28)")
+    ax.loglog(rows[:, 0], -rows[:, 4], "bs", mfc="none", label="-torque, SPH alone dx 0.2 (box 40x28)")
+    ax.loglog(rows[:, 0], rows[:, 7], "r^", label="force, SPH alone dx 0.1 (box 20x14)")
+    ax.loglog(rows[:, 0], -rows[:, 8], "rv", mfc="none", label="-torque, SPH alone dx 0.1 (box 20x14)")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 3] / rows[:, 1], "bo-", label="force, dx 0.2, box 40x28")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 4] / rows[:, 2], "bs--", mfc="none", label="torque, dx 0.2, box 40x28")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 5] / rows[:, 1], "co:", mfc="none", label="force, dx 0.2, box 20x14")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 7] / rows[:, 1], "r^", label="force, dx 0.1, box 20x14")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 8] / rows[:, 2], "rv", mfc="none", label="torque, dx 0.1, box 20x14")
+    ratio_ax.axhspan(0.95, 1.05, color="0.9")
+    ratio_ax.axhline(1.0, color="k", lw=0.8)
+    for axis in (ax, ratio_ax):
+        for dx in (0.2, 0.1):
+            axis.axvline(rc(dx) / 4, color="grey", lw=0.8)
+        axis.set_xlabel("gap s / a  (grey: r_c/4 at dx 0.1, 0.2)")
+        axis.legend(fontsize=7)
+    ax.set_ylabel("F / (eta W), -T / (eta W a)")
+    ratio_ax.set_ylabel("SPH alone / exact")
+    save_png(fig, os.path.join(out_dir, "slide2d.png"))
