@@ -58,6 +58,14 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   (lubrication_off_study, results/open_nolub.txt) it ends 4.9 % high, coming
   to 0.107 a (with it 0.195 a, Stokes in the channel 0.209 a): the
   correction carries a third of the excess.
+- A start deeper in the closed band, (0, 2.05 a) (deep_start_study,
+  results/deep_start.txt and .png, session 32): its Stokes orbit stays at
+  gaps 0.043-0.22 a. The runs keep to Stokes' path (0.028 / 0.023 a in the
+  20- / 40-box) and cross at its x_rel (+0.1 / +0.7 %), but at strain 7.52 /
+  6.66 instead of 5.02 / 4.80 (+50 / +39 %): near alignment the pair turns at
+  0.27 / 0.51 times Stokes' rate. At these gaps SPH alone at dx 0.2 carries
+  only 0.64-0.87 of the 2D sliding force and 0.44-0.70 of the torque
+  (slide2d), and fix lubricate/split corrects only the squeeze.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
@@ -384,7 +392,7 @@ def deep_start_study(work, finished=None, committed=False):
              "trajectories again)"]
     v = Verdicts()
     gaps = []
-    fig, ax = plt.subplots(figsize=(7.5, 6.0))
+    fig, (ax, turn) = plt.subplots(1, 2, figsize=(13.0, 6.0))
     for box in DEEP_BOXES:
         name = f"deep_start_box{box:g}"
         strain, r_sim = trajectory_of(box, finished, committed and name,
@@ -400,6 +408,10 @@ def deep_start_study(work, finished=None, committed=False):
                          strain, r_sim, r_ref)
         line, = ax.plot(r_sim.real, r_sim.imag, "o", ms=1.5, label=f"SDPD, box {box:g}")
         ax.plot(r_ref.real, r_ref.imag, "-", lw=1.2, color=line.get_color(), label=f"Stokes, box {box:g} channel")
+        # the same paths against strain: how fast the pair turns along them
+        turn.plot(strain, np.degrees(np.angle(r_sim)), "o", ms=1.5, color=line.get_color(), label=f"SDPD, box {box:g}")
+        turn.plot(strain, np.degrees(np.angle(r_ref)), "-", lw=1.2, color=line.get_color(),
+                  label=f"Stokes, box {box:g} channel")
     t = np.linspace(0, 2 * np.pi, 200)
     ax.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
     ax.axhline(0.0, color="0.6", lw=0.5)
@@ -410,6 +422,11 @@ def deep_start_study(work, finished=None, committed=False):
     ax.set_ylabel("y_rel / a")
     ax.set_title(f"M1 closed start {DEEP_START} a, dx 0.2: trajectory against Stokes in each channel", fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
+    turn.axhline(0.0, color="0.6", lw=0.5)
+    turn.set_xlabel("strain")
+    turn.set_ylabel("angle of c2 - c1 from the flow direction (degrees)")
+    turn.set_title("the turn against strain", fontsize=9)
+    turn.legend(fontsize=7)
     save_png(fig, os.path.join(results_dir(NAME), "deep_start.png"))
     lines += v.lines + gaps
     with open(os.path.join(results_dir(NAME), "deep_start.txt"), "w") as f:
