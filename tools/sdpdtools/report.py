@@ -22,6 +22,14 @@ def save_png(fig, path):
     plt.close(fig)
 
 
+def write_table(path, header, rows):
+    """A results table: the header as one # line, then each row's numbers to 6 digits"""
+    with open(path, "w") as f:
+        f.write(f"# {header}\n")
+        for row in rows:
+            f.write(" ".join(f"{x:.6g}" for x in row) + "\n")
+
+
 def write_summary(path, case, check_lines):
     """summary.txt of a full case: a new header line, the notes (# lines) of the
     file there kept below it (its old header replaced), then the check lines."""

@@ -46,7 +46,7 @@ import subprocess
 import numpy as np
 
 from ..lammps import TOP, run, read_fix_ave_time
-from ..report import results_dir, save_png
+from ..report import results_dir, save_png, write_table
 from .. import stokes2d
 
 NAME = "slide2d"
@@ -114,11 +114,9 @@ def full(work, v):
               f"{small[s][1] / T:.3f}{extra} (information)", flush=True)
         rows.append((s, F, T, lam, tq, small[s][0], small[s][1], *(fine[s] if s in fine else (math.nan,) * 2)))
     out_dir = results_dir(NAME)
-    with open(os.path.join(out_dir, "slide2d.dat"), "w") as f:
-        f.write("# gap/a  exact: F/(eta W) T/(eta W a)  SPH alone dx 0.2 box 40x28: F T  dx 0.2 box 20x14: F T  "
-                "dx 0.1 box 20x14: F T (nan: not run); T the torque on disk 1 (moving +y, the other at +x)\n")
-        for row in rows:
-            f.write(" ".join(f"{x:.6g}" for x in row) + "\n")
+    write_table(os.path.join(out_dir, "slide2d.dat"),
+                "gap/a  exact: F/(eta W) T/(eta W a)  SPH alone dx 0.2 box 40x28: F T  dx 0.2 box 20x14: F T  "
+                "dx 0.1 box 20x14: F T (nan: not run); T the torque on disk 1 (moving +y, the other at +x)", rows)
     rows = np.array(rows)
     fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
     s_th = np.geomspace(0.02, 2.0, 40)

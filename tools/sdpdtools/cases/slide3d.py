@@ -61,7 +61,7 @@ import subprocess
 import numpy as np
 
 from ..lammps import TOP, run, read_fix_ave_time
-from ..report import results_dir, save_png
+from ..report import results_dir, save_png, write_table
 from .. import jeffrey_onishi, periodic_stokes
 
 NAME = "slide3d"
@@ -162,11 +162,8 @@ def full(work, v):
               f"unbounded {free / ref:.3f} (images {100 * (lam / free - 1):+.1f} %, {k:.2f} x the point-force "
               f"estimate); force along the line of centres near the crossing {normal:+.3f} (information)", flush=True)
     out_dir = results_dir(NAME)
-    with open(os.path.join(out_dir, "slide3d.dat"), "w") as f:
-        f.write("# gap/a  lambda = F/(6 pi eta a W) across the line of centres: Y^A_11-Y^A_12  "
-                "sph_alone_box10x7x7  sph_alone_unbounded\n")
-        for row in rows:
-            f.write(" ".join(f"{x:.6g}" for x in row) + "\n")
+    write_table(os.path.join(out_dir, "slide3d.dat"), "gap/a  lambda = F/(6 pi eta a W) across the line of centres: "
+                "Y^A_11-Y^A_12  sph_alone_box10x7x7  sph_alone_unbounded", rows)
     rows = np.array(rows)
     fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
     s_th = np.logspace(-2, math.log10(2.0), 80)
