@@ -63,7 +63,8 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   gaps 0.043-0.22 a. The runs keep to Stokes' path (0.028 / 0.023 a in the
   20- / 40-box) and cross at its x_rel (+0.1 / +0.7 %), but at strain 7.52 /
   6.66 instead of 5.02 / 4.80 (+50 / +39 %): near alignment the pair turns at
-  0.27 / 0.51 times Stokes' rate. At these gaps SPH alone at dx 0.2 carries
+  0.27 / 0.51 times Stokes' rate. Not inertia: at half the rate (20-box) it
+  crosses at strain 7.70 (+53 %). At these gaps SPH alone at dx 0.2 carries
   only 0.64-0.87 of the 2D sliding force and 0.44-0.70 of the torque
   (slide2d), and fix lubricate/split corrects only the squeeze.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
@@ -366,26 +367,28 @@ def boundary_pressure_study(work, finished=None):
 # a closed start deeper in the closed band (design question 11): from
 # (0, 2.05 a) Stokes' orbit crosses y_rel = 0 at strain 4.7-5.0 with a
 # smallest gap of 0.043-0.05 a, and its crossing moves 3 % for +0.24 % in y0
-# (the case's (0, 2.1 a): 6.8 %); the boxes run at dx 0.2 and the strains
+# (the case's (0, 2.1 a): 6.8 %); the (box, multiple of the case's shear
+# rate) run at dx 0.2 (the half rate: is the late turn the fluid's inertia?)
+# and the strains
 DEEP_START = (0.0, 2.05)
-DEEP_BOXES = (20.0, 40.0)
+DEEP_RUNS = ((20.0, 1.0), (40.0, 1.0), (20.0, 0.5))
 DEEP_STRAINS = 8.0
 
 
 def deep_start_study(work, finished=None, committed=False):
-    """results/deep_start.txt and .png, deep_start_boxB.dat: the closed start
-    DEEP_START at dx 0.2 with the full case's settings (SETUP, the case's
-    rate) in the 20- and 40-box, each against Stokes flow in its channel with
-    full()'s checks and the smallest gap. finished: {box: centres.dat} of runs
-    already made; committed: the others from the results .dat; else each is
-    run in work (and reused there). On one core ~15 min (20-box), ~50 min
-    (40-box)."""
+    """results/deep_start.txt and .png, deep_start_boxB[_rateFx].dat: the
+    closed start DEEP_START at dx 0.2 with the full case's settings (SETUP)
+    for DEEP_RUNS (box, multiple of the case's rate), each against Stokes
+    flow in its channel with full()'s checks and the smallest gap. finished:
+    {(box, multiple): centres.dat} of runs already made; committed: the others
+    from the results .dat; else each is run in work (and reused there). On
+    one core ~15 min (20-box), ~30 min (20-box, half rate), ~50 min (40-box)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     finished = finished or {}
     os.makedirs(work, exist_ok=True)
-    lines = [f"# two_disks (M1): the closed start {DEEP_START} a, dx 0.2, SETUP, the case's rate, "
+    lines = [f"# two_disks (M1): the closed start {DEEP_START} a, dx 0.2, SETUP, the case's rate (and half of it), "
              "against Stokes flow in the same channel",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
              "two_disks.deep_start_study('W')\" (PYTHONPATH=tools; committed=True reports the committed "
@@ -393,25 +396,31 @@ def deep_start_study(work, finished=None, committed=False):
     v = Verdicts()
     gaps = []
     fig, (ax, turn) = plt.subplots(1, 2, figsize=(13.0, 6.0))
-    for box in DEEP_BOXES:
-        name = f"deep_start_box{box:g}"
-        strain, r_sim = trajectory_of(box, finished, committed and name,
+    drawn = set()    # the boxes whose Stokes path is drawn (in strain units it is the same at every rate)
+    for box, factor in DEEP_RUNS:
+        rate = "" if factor == 1.0 else f"_rate{factor:g}x"
+        name, label = f"deep_start_box{box:g}{rate}", f"box {box:g}" + (f", {factor:g}x the rate" if rate else "")
+        strain, r_sim = trajectory_of((box, factor), finished, committed and name,
                                       lambda: simulate(work, "closed", DEEP_START, DEEP_STRAINS, box=box,
-                                                       tag=f"_box{box:g}_deep", **SETUP))
+                                                       gammadot=factor * GAMMADOT, tag=f"_box{box:g}_deep{rate}",
+                                                       **SETUP))
         r_ref = confined_reference(r_sim[0], strain, box,
                                    cache=os.path.join(work, f"confined_deep_box{box:g}_to{strain[-1]:.0f}.dat"))
-        compare(v, f"{NAME} deep start", f"box {box:g}", strain, r_sim, r_ref)
-        gaps.append(f"#   box {box:g}: smallest gap {np.min(abs(r_sim)) - 2.0:.3f} a (Stokes in the channel "
+        compare(v, f"{NAME} deep start", label, strain, r_sim, r_ref)
+        gaps.append(f"#   {label}: smallest gap {np.min(abs(r_sim)) - 2.0:.3f} a (Stokes in the channel "
                     f"{np.min(abs(r_ref)) - 2.0:.3f} a)")
-        write_trajectory(name, f"{box:g}-box closed start {DEEP_START}, dx 0.2, SETUP, the case's rate: strain  "
+        write_trajectory(name, f"{box:g}-box closed start {DEEP_START}, dx 0.2, SETUP, {factor:g} x the case's "
+                         "rate: strain  "
                          "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a",
                          strain, r_sim, r_ref)
-        line, = ax.plot(r_sim.real, r_sim.imag, "o", ms=1.5, label=f"SDPD, box {box:g}")
-        ax.plot(r_ref.real, r_ref.imag, "-", lw=1.2, color=line.get_color(), label=f"Stokes, box {box:g} channel")
+        line, = ax.plot(r_sim.real, r_sim.imag, "o", ms=1.5, label=f"SDPD, {label}")
         # the same paths against strain: how fast the pair turns along them
-        turn.plot(strain, np.degrees(np.angle(r_sim)), "o", ms=1.5, color=line.get_color(), label=f"SDPD, box {box:g}")
-        turn.plot(strain, np.degrees(np.angle(r_ref)), "-", lw=1.2, color=line.get_color(),
-                  label=f"Stokes, box {box:g} channel")
+        turn.plot(strain, np.degrees(np.angle(r_sim)), "o", ms=1.5, color=line.get_color(), label=f"SDPD, {label}")
+        if box not in drawn:
+            drawn.add(box)
+            ax.plot(r_ref.real, r_ref.imag, "-", lw=1.2, color=line.get_color(), label=f"Stokes, box {box:g} channel")
+            turn.plot(strain, np.degrees(np.angle(r_ref)), "-", lw=1.2, color=line.get_color(),
+                      label=f"Stokes, box {box:g} channel")
     t = np.linspace(0, 2 * np.pi, 200)
     ax.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
     ax.axhline(0.0, color="0.6", lw=0.5)
