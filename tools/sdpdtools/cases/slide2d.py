@@ -38,6 +38,17 @@ quick form) gives +2.4 %, at 0.5 a from 4 a instead of 2 -4 % (wide box);
 at 2 a, Re 0.01 instead of 0.1 changes the force by -1.1 % and the torque by
 +2.4 % (small box). The 20 x 14 box lowers the force by 5.5 % (2 a) to 1.6 %
 (0.05 a).
+
+The no-slip cap (CAP_GAPS, information): with beta_max 10 (drag2d's and
+torque2d's) instead of the pair's default 1.5, SPH alone in the small box
+carries 0.976, 0.969 and 0.988 of the force at 2, 0.5 a and r_c/4 (1.5:
+0.947, 0.893, 0.800) and 0.86-0.98 of the torque (1.5: 0.63-0.75); at 0.1 a
+0.77 and 0.64. So most of the deficit down to r_c/4 is the cap: a fluid
+particle near the surface sees the boundary particles at depth d_b moving at
+most 1.5 times its own slip, short of d_b/d_f + 1, and the shear stress
+through the layer drops. The checks keep the default (two_disks and
+squeeze2d run with it; squeeze2d found 1.5 the better cap for the squeeze
+correction).
 """
 import math
 import os
@@ -57,6 +68,7 @@ OFFSET = 2.0
 SMALL_BOX, WIDE_BOX = (20.0, 14.0), (40.0, 28.0)
 GAPS = (2.0, 1.0, 0.5, 0.3, 0.225, 0.1, 0.05)     # 0.225 = r_c/4 at dx 0.2
 FINE_GAPS = (2.0, 0.225, 0.1)                      # dx 0.1, small box
+CAP_GAPS, CAP = (2.0, 0.5, 0.225, 0.1), 10.0       # the no-slip cap beta_max of drag2d/torque2d, small box
 CHECK_DOWN_TO = 0.225
 
 
@@ -64,10 +76,11 @@ def rc(dx):
     return 4.5 * dx
 
 
-def slide_run(work, box, s, dx=0.2, offset=OFFSET, nprocs=1, Re=0.1):
+def slide_run(work, box, s, dx=0.2, offset=OFFSET, nprocs=1, Re=0.1, beta_max=1.5):
     """One pass at gap s (a finished run is reused): (F/(eta W), torque on
     disk 1/(eta W a)) when the disks pass each other"""
-    wd = os.path.join(work, f"{box[0]:g}x{box[1]:g}_dx{dx:g}_s{s:g}_o{offset:g}" + (f"_Re{Re:g}" if Re != 0.1 else ""))
+    wd = os.path.join(work, f"{box[0]:g}x{box[1]:g}_dx{dx:g}_s{s:g}_o{offset:g}" + (f"_Re{Re:g}" if Re != 0.1 else "")
+                      + (f"_beta{beta_max:g}" if beta_max != 1.5 else ""))
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.slide")
     x0, y0 = 0.5 * box[0] - 1.0 - 0.5 * s, 0.5 * box[1]
@@ -75,8 +88,7 @@ def slide_run(work, box, s, dx=0.2, offset=OFFSET, nprocs=1, Re=0.1):
                     "--rc", f"{rc(dx):.10g}", "--radius", "1", "-o", data,
                     "--at", str(x0), str(y0 - 0.5 * offset), "--at", str(box[0] - x0), str(y0 + 0.5 * offset)],
                    check=True, capture_output=True)
-    run(SCRIPT, wd, dict(data=data, dx=dx, offset=offset, **({"Re": Re} if Re != 0.1 else {})), nprocs=nprocs,
-        reuse=True)
+    run(SCRIPT, wd, dict(data=data, dx=dx, offset=offset, Re=Re, beta_max=beta_max), nprocs=nprocs, reuse=True)
     rows = read_fix_ave_time(os.path.join(wd, "slide.dat"))
     offsets, gaps, lam, torque = rows[:, 1], rows[:, 2], rows[:, 4], rows[:, 5]
     at_crossing = lambda y: float(np.interp(0.0, offsets[::-1], y[::-1]))
@@ -101,6 +113,7 @@ def full(work, v):
     wide = {s: slide_run(work, WIDE_BOX, s) for s in GAPS}
     small = {s: slide_run(work, SMALL_BOX, s) for s in GAPS}
     fine = {s: slide_run(work, SMALL_BOX, s, dx=0.1) for s in FINE_GAPS}
+    capped = {s: slide_run(work, SMALL_BOX, s, beta_max=CAP) for s in CAP_GAPS}
     rows = []
     for s in GAPS:
         (F, T), (lam, tq) = exact[s], wide[s]
@@ -109,14 +122,18 @@ def full(work, v):
             v.check(NAME, lam, F, 5.0, what=f"sliding force/(eta W) at s = {what}, SPH alone, dx 0.2, box 40x28, "
                     "vs exact 2D Stokes (unbounded)")
         extra = (f"; dx 0.1, box 20x14: force {fine[s][0] / F:.3f}, torque {fine[s][1] / T:.3f}" if s in fine else "")
+        extra += (f"; beta_max {CAP:g}, dx 0.2, box 20x14: force {capped[s][0] / F:.3f}, torque {capped[s][1] / T:.3f}"
+                  if s in capped else "")
         print(f"{NAME} s = {s:g} a: exact force {F:.4f}, torque {T:.4f}; SPH alone / exact, dx 0.2: box 40x28 force "
               f"{lam / F:.3f}, torque {tq / T:.3f}; box 20x14 force {small[s][0] / F:.3f}, torque "
               f"{small[s][1] / T:.3f}{extra} (information)", flush=True)
-        rows.append((s, F, T, lam, tq, small[s][0], small[s][1], *(fine[s] if s in fine else (math.nan,) * 2)))
+        rows.append((s, F, T, lam, tq, small[s][0], small[s][1], *(fine[s] if s in fine else (math.nan,) * 2),
+                     *(capped[s] if s in capped else (math.nan,) * 2)))
     out_dir = results_dir(NAME)
     write_table(os.path.join(out_dir, "slide2d.dat"),
                 "gap/a  exact: F/(eta W) T/(eta W a)  SPH alone dx 0.2 box 40x28: F T  dx 0.2 box 20x14: F T  "
-                "dx 0.1 box 20x14: F T (nan: not run); T the torque on disk 1 (moving +y, the other at +x)", rows)
+                "dx 0.1 box 20x14: F T  beta_max 10, dx 0.2, box 20x14: F T (nan: not run); T the torque on disk 1 "
+                "(moving +y, the other at +x)", rows)
     rows = np.array(rows)
     fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
     s_th = np.geomspace(0.02, 2.0, 40)
@@ -133,6 +150,9 @@ def full(work, v):
     ratio_ax.semilogx(rows[:, 0], rows[:, 5] / rows[:, 1], "co:", mfc="none", label="force, dx 0.2, box 20x14")
     ratio_ax.semilogx(rows[:, 0], rows[:, 7] / rows[:, 1], "r^", label="force, dx 0.1, box 20x14")
     ratio_ax.semilogx(rows[:, 0], rows[:, 8] / rows[:, 2], "rv", mfc="none", label="torque, dx 0.1, box 20x14")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 9] / rows[:, 1], "gD", label=f"force, beta_max {CAP:g}, dx 0.2, box 20x14")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 10] / rows[:, 2], "gd", mfc="none",
+                      label=f"torque, beta_max {CAP:g}, dx 0.2, box 20x14")
     ratio_ax.axhspan(0.95, 1.05, color="0.9")
     ratio_ax.axhline(1.0, color="k", lw=0.8)
     for axis in (ax, ratio_ax):

@@ -66,7 +66,10 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   0.27 / 0.51 times Stokes' rate. Not inertia: at half the rate (20-box) it
   crosses at strain 7.70 (+53 %). At these gaps SPH alone at dx 0.2 carries
   only 0.64-0.87 of the 2D sliding force and 0.44-0.70 of the torque
-  (slide2d), and fix lubricate/split corrects only the squeeze.
+  (slide2d), and fix lubricate/split corrects only the squeeze. Most of that
+  is the no-slip cap: with beta_max 10 the run turns on time (+1.9 %; with
+  s_c = r_c/4 +2.6 %) but stays too close (gap 0.11 a at alignment against
+  0.22 a; x_rel -5.0 / -4.4 %, path 0.114 / 0.105 a).
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
@@ -368,21 +371,26 @@ def boundary_pressure_study(work, finished=None):
 # (0, 2.05 a) Stokes' orbit crosses y_rel = 0 at strain 4.7-5.0 with a
 # smallest gap of 0.043-0.05 a, and its crossing moves 3 % for +0.24 % in y0
 # (the case's (0, 2.1 a): 6.8 %); the (box, multiple of the case's shear
-# rate) run at dx 0.2 (the half rate: is the late turn the fluid's inertia?)
+# rate, further in.two_disks settings) run at dx 0.2 (the half rate: is the
+# late turn the fluid's inertia? the no-slip cap beta_max 10, which carries
+# the 2D sliding force down to r_c/4 (slide2d), with s_c = r_c/2 and r_c/4)
 # and the strains
 DEEP_START = (0.0, 2.05)
-DEEP_RUNS = ((20.0, 1.0), (40.0, 1.0), (20.0, 0.5))
+DEEP_RUNS = ((20.0, 1.0, {}), (40.0, 1.0, {}), (20.0, 0.5, {}), (20.0, 1.0, {"beta_max": 10.0}),
+             (20.0, 1.0, {"beta_max": 10.0, "sc_rc": 0.25}))
+DEEP_TAGS = {"beta_max": "beta", "sc_rc": "sc"}
 DEEP_STRAINS = 8.0
 
 
 def deep_start_study(work, finished=None, committed=False):
     """results/deep_start.txt and .png, deep_start_boxB[_rateFx].dat: the
     closed start DEEP_START at dx 0.2 with the full case's settings (SETUP)
-    for DEEP_RUNS (box, multiple of the case's rate), each against Stokes
-    flow in its channel with full()'s checks and the smallest gap. finished:
-    {(box, multiple): centres.dat} of runs already made; committed: the others
-    from the results .dat; else each is run in work (and reused there). On
-    one core ~15 min (20-box), ~30 min (20-box, half rate), ~50 min (40-box)."""
+    for DEEP_RUNS (box, multiple of the case's rate, settings), each against
+    Stokes flow in its channel with full()'s checks and the smallest gap.
+    finished: {results name: centres.dat} of runs already made (name as
+    deep_start_box20_rate0.5x); committed: the others from the results .dat;
+    else each is run in work (and reused there). On one core ~15 min (20-box),
+    ~30 min (20-box, half rate), ~50 min (40-box)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -397,19 +405,22 @@ def deep_start_study(work, finished=None, committed=False):
     gaps = []
     fig, (ax, turn) = plt.subplots(1, 2, figsize=(13.0, 6.0))
     drawn = set()    # the boxes whose Stokes path is drawn (in strain units it is the same at every rate)
-    for box, factor in DEEP_RUNS:
-        rate = "" if factor == 1.0 else f"_rate{factor:g}x"
-        name, label = f"deep_start_box{box:g}{rate}", f"box {box:g}" + (f", {factor:g}x the rate" if rate else "")
-        strain, r_sim = trajectory_of((box, factor), finished, committed and name,
+    for box, factor, settings in DEEP_RUNS:
+        variant = ("" if factor == 1.0 else f"_rate{factor:g}x") + "".join(
+            f"_{DEEP_TAGS[k]}{value:g}" for k, value in settings.items())
+        name = f"deep_start_box{box:g}{variant}"
+        label = f"box {box:g}" + (f", {factor:g}x the rate" if factor != 1.0 else "") + "".join(
+            f", {k} {value:g}" for k, value in settings.items())
+        strain, r_sim = trajectory_of(name, finished, committed and name,
                                       lambda: simulate(work, "closed", DEEP_START, DEEP_STRAINS, box=box,
-                                                       gammadot=factor * GAMMADOT, tag=f"_box{box:g}_deep{rate}",
-                                                       **SETUP))
+                                                       gammadot=factor * GAMMADOT, tag=f"_box{box:g}_deep{variant}",
+                                                       **SETUP, **settings))
         r_ref = confined_reference(r_sim[0], strain, box,
                                    cache=os.path.join(work, f"confined_deep_box{box:g}_to{strain[-1]:.0f}.dat"))
         compare(v, f"{NAME} deep start", label, strain, r_sim, r_ref)
         gaps.append(f"#   {label}: smallest gap {np.min(abs(r_sim)) - 2.0:.3f} a (Stokes in the channel "
                     f"{np.min(abs(r_ref)) - 2.0:.3f} a)")
-        write_trajectory(name, f"{box:g}-box closed start {DEEP_START}, dx 0.2, SETUP, {factor:g} x the case's "
+        write_trajectory(name, f"{label}: closed start {DEEP_START}, dx 0.2, SETUP, {factor:g} x the case's "
                          "rate: strain  "
                          "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a",
                          strain, r_sim, r_ref)
