@@ -132,7 +132,7 @@ def _rotlet(z, c, a):
     return -1j / np.conj((z - c) / a)
 
 
-def opposed_pair(gap, direction, rotation="free", radius=1.0, nterms=None, npoints=None):
+def opposed_pair(gap, direction, rotation="free", radius=1.0, nterms=None, npoints=None, residual=True):
     """Two equal disks at -d/2 and +d/2 on the x axis moving at unit speed in
     opposite directions, disk 1 along direction (complex: 1 the squeeze, 1j
     sliding past each other), disk 2 against it, in unbounded fluid at rest;
@@ -141,7 +141,7 @@ def opposed_pair(gap, direction, rotation="free", radius=1.0, nterms=None, npoin
     symmetry gives A_2 = -A_1. Returns the force on disk 1 against its motion,
     the torque on it (counter-clockwise; 0 when free) and its rotation rate
     (0 when held), in units of eta V, eta V a and V/a, and the largest no-slip
-    error between the collocation points relative to V."""
+    error between the collocation points relative to V (None unless residual)."""
     if gap <= 0:
         raise ValueError(f"stokes2d: overlapping disks (gap {gap:g})")
     if rotation not in ("free", "held"):
@@ -180,6 +180,8 @@ def opposed_pair(gap, direction, rotation="free", radius=1.0, nterms=None, npoin
     held = rotation == "held"
     torque = 4 * np.pi * radius * sol[2 * per_disk + 2] if held else 0.0
     omega = 0.0 if held else sol[2 * per_disk + 2]
+    if not residual:
+        return force, torque, omega, None
     fine = 2 * np.pi * np.arange(2000) / 2000
     worst = max(float(np.max(abs(block(k, fine) @ sol - speeds[k]))) for k in range(2))
     return force, torque, omega, worst
@@ -191,7 +193,7 @@ def squeeze_force(gap, radius=1.0, nterms=None, npoints=None, residual=False):
     (along the line of centres, against the motion), in units of eta V
     (opposed_pair). With residual=True also the largest no-slip error between
     the collocation points, relative to V."""
-    force, _, _, worst = opposed_pair(gap, 1.0, "free", radius, nterms, npoints)
+    force, _, _, worst = opposed_pair(gap, 1.0, "free", radius, nterms, npoints, residual)
     return (force, worst) if residual else force
 
 
