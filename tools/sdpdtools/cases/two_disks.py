@@ -275,6 +275,13 @@ def write_trajectory(name, header, strain, *paths):
             f.write(f"{s:.5g} " + " ".join(f"{p[k].real:.6g} {p[k].imag:.6g}" for p in paths) + "\n")
 
 
+def write_report(filename, lines):
+    """results/FILENAME of a study: its lines, also printed"""
+    with open(os.path.join(results_dir(NAME), filename), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines), flush=True)
+
+
 def trajectory_of(key, finished, committed_name, run_it):
     """strain and c2 - c1 of one of a study's runs: from finished[key] (its
     centres.dat) if there, else from results/committed_name.dat if a name is
@@ -449,9 +456,7 @@ def deep_start_study(work, finished=None, committed=False):
     turn.legend(fontsize=7)
     save_png(fig, os.path.join(results_dir(NAME), "deep_start.png"))
     lines += v.lines + gaps
-    with open(os.path.join(results_dir(NAME), "deep_start.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    print("\n".join(lines), flush=True)
+    write_report("deep_start.txt", lines)
 
 
 # starting offsets y0/a for orbit_sensitivity: the case's 2.1 and just above
@@ -488,9 +493,7 @@ def lubrication_off_study(work, committed=False):
                              "same channel), units of a", strain, r_sim, r_ref)
     gaps.append(f"#   {'Stokes in the channel':<25} smallest gap {np.min(abs(r_ref)) - 2.0:.3f} a")
     lines += v.lines + gaps
-    with open(os.path.join(results_dir(NAME), "open_nolub.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    print("\n".join(lines), flush=True)
+    write_report("open_nolub.txt", lines)
 
 
 def orbit_sensitivity(work):
@@ -527,9 +530,7 @@ def orbit_sensitivity(work):
         at = [np.argmin(abs(rows[:, 0] - S)) for S in (2, 4, 6)]
         lags = rows[at, 1] - rows[at, 5]
         lines.append(f"#   {name:<20} " + "  ".join(f"{lag:+.3f}" for lag in lags))
-    with open(os.path.join(results_dir(NAME), "orbit_sensitivity.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    print("\n".join(lines), flush=True)
+    write_report("orbit_sensitivity.txt", lines)
 
 
 # reynolds_study: per (start, box) the multiples of the case's shear rate
@@ -637,6 +638,4 @@ def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed
     zoom.set_title(panels["zoom_title"], fontsize=8)
     save_png(fig, os.path.join(results_dir(NAME), f"reynolds{suffix}.png"))
     lines += v.lines + table
-    with open(os.path.join(results_dir(NAME), f"reynolds{suffix}.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    print("\n".join(lines), flush=True)
+    write_report(f"reynolds{suffix}.txt", lines)
