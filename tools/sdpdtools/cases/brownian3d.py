@@ -5,19 +5,21 @@ Reduced from validation.md's L = 5 to make it affordable here (a 3D step costs
 slowest-mode time tau = L^2/(4 pi^2 nu) grows as (L/dx)^5): L = 3
 (C = 4 pi/(3 L^3) = 0.155, where the series of validation.md is within 0.2 % of
 Zick & Homsy's exact drag), a/dx = 5.04 (bcc fluid of 12 cells per side; the
-boundary shell, r_c = 0.79 thick, fills most of the sphere), kB T = 1, c = 15
-v_th as T1, nu = 20, where the viscous and the acoustic time step limits meet,
-beta_max 3 (see BETA_MAX), pb 0 (the pair's default). Cost: ~29 time units
-(2500 tau) per hour per core. Re = V_th a/nu = 0.025, Ma = V_th/c = 0.003,
-Sc = nu/D ~ 3 10^4. With these settings the drag of the sphere held fixed is
-11 % below Zick & Homsy's at T = 0 and at kB T = 1 alike, so D is expected that
-much above their value. A background pressure raises the T = 0 drag but hardly
-the thermal one (pb 0.2 rho c^2: 0.977 and 0.911 of theirs); resolution brings
-the T = 0 drag to it (pb 0: 0.963 at a/dx 6.3, 0.980 at 8) but not the thermal
-one (0.905 at a/dx 6.3). About half the thermal deficit is the fluid's own
-viscosity: 0.94 of the input in Kolmogorov flow at kB T = 1 (in.kolmogorov;
-results/drag_settings.txt), measured by fluid_viscosity as a step of the case.
-Four seeds (results/summary.txt): D is 3.1 % above the Einstein value with the
+boundary shell, r_c = 0.79 thick, fills most of the sphere), kB T = 1, nu =
+20, beta_max 3 (see BETA_MAX), pb 0 (the pair's default) and, since session
+33, c = 45 v_th (FULL_CFAC; validation.md's T1 has 15 v_th) at the sound limit
+of the time step. Cost: ~40 time units (3500 tau) per hour per core, a seed
+~1.4 h. Re = V_th a/nu = 0.025, Ma = V_th/c = 0.001, Sc = nu/D ~ 3 10^4.
+Why 45 v_th: at 15 v_th (sessions 17-32) the drag of the sphere held fixed
+was 11 % below Zick & Homsy's at T = 0 and at kB T = 1 alike, and D came out
+that much above their value. A background pressure raises the T = 0 drag but
+hardly the thermal one (pb 0.2 rho c^2: 0.977 and 0.911 of theirs);
+resolution brings the T = 0 drag to it (pb 0: 0.963 at a/dx 6.3, 0.980 at 8)
+but not the thermal one (0.905 at a/dx 6.3). About half the thermal deficit
+at 15 v_th is the fluid's own viscosity: 0.94 of the input in Kolmogorov flow
+at kB T = 1 (in.kolmogorov; results/drag_settings.txt), measured by
+fluid_viscosity as a step of the case. The four seeds at 15 v_th
+(results/summary.txt, notes): D 3.1 % above the Einstein value with the
 thermal drag, 3.6 % above it with the T = 0 drag of the same settings (K_dx
 0.896 of Zick & Homsy's, session 21), 8.6 % above Zick & Homsy's with the
 measured viscosity, 15.6 % above it with the input one. The seeds scatter more
@@ -29,8 +31,9 @@ held sphere's drag depends on c as it does on pb. At T = 0 it is 0.896, 0.960,
 1.001 and 1.025 of Zick & Homsy's at c = 15, 30, 45 and 60 v_th (the same step
 up to 30 v_th, the sound limit above); at kB T = 1 it is 0.892, 0.930 and
 1.000 at 15, 30 and 45 v_th. It runs past the exact value, so at a/dx 5 no c
-is the converged drag; runs at 45 v_th would meet Zick & Homsy's drag by
-choice of c, not by convergence.
+is the converged drag; the runs at 45 v_th meet Zick & Homsy's drag by
+choice of c, not by convergence, and the checks against this model's own
+drags (K_dx, K_T) are the ones that test the thermal scheme.
 The boundary pressure (session 28, sound_speed_study(..., bpressure
 'hamiltonian', viscosity=True), results/boundary_pressure.txt): with the
 energy-conserving boundary pressure the held sphere's drag at 15 / 30 v_th is
@@ -87,7 +90,7 @@ from ..lammps import TOP, cell_mass, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
 from ..shear import block_means, mean_and_error
-from .brownian import (BLOCKS, FIT, SCRIPT, block_slopes, plot_velocity_pdf, pool, sound_speed,
+from .brownian import (BLOCKS, CFAC, FIT, SCRIPT, block_slopes, plot_velocity_pdf, pool, sound_speed,
                        thermal_drag_diffusion)
 
 NAME = "brownian3d"
@@ -106,8 +109,38 @@ CELLS = 12                               # bcc cells per side
 # smaller limit (0.32 of the viscous one, 1.4x the steps); the quick case and
 # results/beta1.5 the default cap at the usual half of the limit.
 BETA_MAX, DT_FACTOR = 3.0, 0.36
+SOUND_MAX_DT_FACTOR = 1.0
 DEFAULT_BETA_MAX, DEFAULT_DT_FACTOR = 1.5, 0.5
 DX = L / (CELLS * 2.0 ** (1.0 / 3.0))
+H = 1.33 * DX
+DT_VISC = 0.125 * H * H / NU
+
+
+def sound_limit(factor):
+    """The acoustic step limit 0.25 h/c at c = factor x 15 v_th"""
+    return 0.25 * H / (factor * sound_speed(DX, dim=3))
+
+
+def step_factor(factor):
+    """dtfactor (of the smaller step limit) at c = factor x 15 v_th for the
+    step of the runs at 15 v_th, DT_FACTOR of the limit there, or the sound
+    limit at factor if that is smaller (as sound_speed_study)"""
+    return min(runs_step() / min(DT_VISC, sound_limit(factor)), SOUND_MAX_DT_FACTOR)
+
+
+def runs_step():
+    """The time step of the runs at 15 v_th"""
+    return DT_FACTOR * min(DT_VISC, sound_limit(1.0))
+
+
+# The full case's sound speed (session 33, design question 7 option b): 45 v_th,
+# where the held sphere's drag at a/dx 5 is Zick & Homsy's at T = 0 and kB T = 1
+# (results/sound_speed.txt: 1.001, 1.000); at 15 v_th it is 0.896 and 0.892, so
+# D came out 15.6 % above theirs. That agreement is chosen by c, not converged
+# (60 v_th: 1.025). The step is the sound limit at 45 v_th, 0.93 of the 15 v_th
+# runs' (0.30 of the viscous limit, below the limit over beta_max, 1/3).
+FULL_SOUND_FACTOR = 3.0
+FULL_CFAC, FULL_DT_FACTOR = 15.0 * FULL_SOUND_FACTOR, step_factor(FULL_SOUND_FACTOR)
 SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
@@ -125,8 +158,9 @@ def tracers(atoms, centre):
     return [int(ids[outer][np.argmax(r[outer, k] / norm[outer])]) for k in range(3)]
 
 
-def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=DT_FACTOR):
-    """Run (or reuse the finished run in work with the same settings) and read it."""
+def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=FULL_DT_FACTOR, cfac=FULL_CFAC):
+    """Run (or reuse the finished run in work with the same settings) and read
+    it; c = cfac v_th."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.sphere")
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "3", "--box", repr(L), repr(L), repr(L),
@@ -136,7 +170,7 @@ def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=D
     atoms = data_atoms(data)
     t1, t2, t3 = tracers(atoms, np.full(3, L / 2))
     run(SCRIPT, work, dict(data=data, dim=3, L=L, dx=DX, nu=NU, T=KT, tracer=t1, tracer2=t2, tracer3=t3,
-                           tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor),
+                           tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor, cfac=cfac),
         nprocs=nprocs, reuse=True)
     return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, DX, 3, SPHERE))
 
@@ -211,20 +245,21 @@ HELD_V, HELD_SETTLE = 1.5, 2
 THERMAL_DRAG_BLOCKS, EINSTEIN_BLOCKS = 14, 8
 
 
-def held_sphere_einstein(work, T, blocks, c=None, dtfactor=DT_FACTOR, bpressure="neumann"):
+def held_sphere_einstein(work, T, blocks, c=None, dtfactor=FULL_DT_FACTOR, bpressure="neumann"):
     """kB T/(eta K) and its standard error, K the drag of the sphere held fixed
     in the cell with the Brownian runs' pair settings, cap and time step
     (in.drag3d, flow driven by a body force g on the fluid; K = g M_total/<V>
     exactly, as the mean force balances g M_fluid), at temperature T: kB T = 1
     (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
     same model without noise; ~13 min for 8), blocks time units, reused when
-    finished. c, dtfactor (default: the runs' 15 v_th and time step) and
-    bpressure (the pair's boundary_pressure) are for sound_speed_study."""
+    finished. c, dtfactor (default: the full runs' FULL_CFAC v_th and time
+    step) and bpressure (the pair's boundary_pressure) are for
+    sound_speed_study."""
     L_box, dx, data = drag3d.setup(work, C, PER_SIDE, "bcc")
     assert abs(L_box - L) < 1e-12 and abs(dx - DX) < 1e-9 * DX, "drag3d's cell differs from this case's"
     total_mass = cell_mass(data, DX, 3, SPHERE)
     g = HELD_V * NU * drag3d.reference(C) / total_mass
-    run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=c or sound_speed(DX, dim=3),
+    run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=c or sound_speed(DX, dim=3, cfac=FULL_CFAC),
                                   T=T, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=dtfactor, bpressure=bpressure,
                                   tend=float(blocks), nblk=blocks), reuse=True)
     return thermal_drag_diffusion(work, g, total_mass, HELD_SETTLE)
@@ -236,15 +271,16 @@ KOLMOGOROV = os.path.join(TOP, "examples", "validation", NAME, "in.kolmogorov")
 VISC_TEND, VISC_SETTLE, VISC_G, VISC_SEED = 6, 1, 131.6, 4321
 
 
-def fluid_viscosity(work, sound_factor=1.0):
+def fluid_viscosity(work, sound_factor=FULL_SOUND_FACTOR, dtfactor=None):
     """The shear viscosity nu_eff = g/(U k^2) of the thermal fluid of the runs,
     without the sphere (in.kolmogorov: the same bcc cell, kB T, pair settings and
     time step, driven by g sin(k y)), mean and standard error over 1-unit
     windows (~25 min on one core, reused when finished); sound_factor: c in
-    units of the runs' 15 v_th (at the runs' time step, as sound_speed_study up
-    to a factor 2)"""
-    run(KOLMOGOROV, work, dict(T=KT, nu=NU, g=VISC_G, cell=L / CELLS, dtfactor=DT_FACTOR, seed=VISC_SEED,
-                               tend=VISC_TEND, nblk=VISC_TEND, cfac=15.0 * sound_factor), reuse=True)
+    units of 15 v_th, by default the full runs'; dtfactor: of the smaller step
+    limit, by default the full runs' step at that c (step_factor)"""
+    run(KOLMOGOROV, work, dict(T=KT, nu=NU, g=VISC_G, cell=L / CELLS, seed=VISC_SEED, tend=VISC_TEND, nblk=VISC_TEND,
+                               dtfactor=step_factor(sound_factor) if dtfactor is None else dtfactor,
+                               cfac=15.0 * sound_factor), reuse=True)
     amp = np.array(read_rows(os.path.join(work, "amp.dat")))[VISC_SETTLE:, 1]
     nus = VISC_G / (amp * (2 * math.pi / L) ** 2)
     return mean_and_error(nus)
@@ -261,8 +297,8 @@ def quick(work, v):
     """One seed, QUICK_TIME time units after 0.3 of equilibration (~2 min):
     equipartition of the sphere's translation and rotation, limits of about 3
     block errors."""
-    res = analyse([simulate(os.path.join(work, "quick"), QUICK_TIME, SEEDS[0], teq=0.3,
-                             beta_max=DEFAULT_BETA_MAX, dt_factor=DEFAULT_DT_FACTOR)], diffusion=False)
+    res = analyse([simulate(os.path.join(work, "quick"), QUICK_TIME, SEEDS[0], teq=0.3, beta_max=DEFAULT_BETA_MAX,
+                            dt_factor=DEFAULT_DT_FACTOR, cfac=CFAC)], diffusion=False)
     check_equipartition(v, NAME + "-quick", res, references(res["total_mass"]), QUICK_LIMITS)
 
 
@@ -271,12 +307,12 @@ QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors 3-6 % in 1.5 time units
 
 
 def run_dir(work, seed):
-    return os.path.join(work, f"seed{seed}_beta{BETA_MAX:g}")
+    return os.path.join(work, f"seed{seed}_beta{BETA_MAX:g}_c{FULL_CFAC:g}")
 
 
 def full(work, v, seeds=SEEDS, tend=TEND):
-    """One run per seed (~2 h each on one core), a T = 0 drag run (~13 min), the
-    thermal drag run (~30 min) and the fluid's viscosity (~25 min);
+    """One run per seed (~1.4 h each on one core), a T = 0 drag run (~15 min),
+    the thermal drag run (~35 min) and the fluid's viscosity (~30 min);
     PASS/FAIL as the module's doc says; results/ gets summary, brownian3d.dat
     and a plot. The seeds run one after the other here; to use one core each,
     run simulate(run_dir(WORK/brownian3d, N), TEND, N) per seed first, then
@@ -287,17 +323,19 @@ def full(work, v, seeds=SEEDS, tend=TEND):
 
 def report(work, v, runs, seeds, tend):
     """The checks, results/brownian3d.dat and brownian3d.png from the runs'
-    trajectories (and the drag run in work/drag)"""
+    trajectories (and the drag and viscosity runs in work)"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     res = analyse(runs)
     ref = references(res["total_mass"])
-    D_dx, D_dx_se = held_sphere_einstein(os.path.join(work, "drag-T0"), 0.0, EINSTEIN_BLOCKS)
-    D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal"), KT, THERMAL_DRAG_BLOCKS)
-    nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity"))
+    tag = f"_c{FULL_CFAC:g}"
+    D_dx, D_dx_se = held_sphere_einstein(os.path.join(work, "drag-T0" + tag), 0.0, EINSTEIN_BLOCKS)
+    D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal" + tag), KT, THERMAL_DRAG_BLOCKS)
+    nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity" + tag))
     D_eff = ref["D"] * NU / nu_eff
-    case = f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau)"
+    case = (f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau, "
+            f"c = {FULL_CFAC:g} v_th)")
     check_equipartition(v, case, res, ref, dict(v2=3.0, w2=3.0))
     D, D_se = res["D"]
     v.check(case, D, ref["D"], 3.0, fmt=".5g",
@@ -322,7 +360,7 @@ def report(work, v, runs, seeds, tend):
           f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information)", flush=True)
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "brownian3d.dat"), "w") as f:
-        f.write(f"# L {L:g} C {C:.5f} dx {DX:.6g} nu {NU:g} kT {KT:g}; runs {len(seeds)} x {tend:g} time units, "
+        f.write(f"# L {L:g} C {C:.5f} dx {DX:.6g} nu {NU:g} kT {KT:g} c/v_th {FULL_CFAC:g}; runs {len(seeds)} x {tend:g} time units, "
                 f"tau = {TAU:.5g}\n# quantity  measured  standard_error  reference\n")
         for key, refval in (("D", ref["D"]), ("Dr", ref["Dr_free"]), ("v2", ref["v2"]), ("w2", ref["w2"])):
             f.write(f"{key} {res[key][0]:.6g} {res[key][1]:.3g} {refval:.6g}\n")
@@ -355,7 +393,6 @@ def report(work, v, runs, seeds, tend):
 # 0.72 of it at 30 v_th; the viscous limit over beta_max is unchanged) or the
 # sound limit where that is smaller (T = 0 only)
 SOUND_FACTORS = (1.0, 2.0, 3.0, 4.0)
-SOUND_MAX_DT_FACTOR = 1.0
 
 
 def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpressure="neumann",
@@ -368,13 +405,10 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpres
     viscosity: also the thermal fluid's own viscosity at each factor up to 2
     (fluid_viscosity, ~25 min each), and K_T/K_0 beside nu_eff/nu."""
     c0 = sound_speed(DX, dim=3)
-    h = 1.33 * DX
-    dt_visc = 0.125 * h * h / NU
-    dt_runs = DT_FACTOR * min(dt_visc, 0.25 * h / c0)
     K_ZH = drag3d.reference(C)
     lines = ["# brownian3d: the drag K = F/(eta V) of the sphere held fixed in the cell of the Brownian runs "
              f"(held_sphere_einstein: pb 0, beta_max 3, nu 20, a/dx 5.04, boundary_pressure {bpressure}),",
-             f"# at the runs' time step {dt_runs:.4g} or the sound limit 0.25 h/c if smaller; "
+             f"# at the runs' time step {runs_step():.4g} or the sound limit 0.25 h/c if smaller; "
              f"K_ZH = {K_ZH:.2f} (Zick & Homsy).",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d; brownian3d.sound_speed_study('W'"
              + ("" if out == "sound_speed.txt" else f", {tuple(factors)}, bpressure='{bpressure}', out='{out}'")
@@ -383,8 +417,8 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpres
     drags = {}
     for factor in factors:
         c = factor * c0
-        limit = min(dt_visc, 0.25 * h / c)
-        dtfactor = min(dt_runs / limit, SOUND_MAX_DT_FACTOR)
+        limit = min(DT_VISC, sound_limit(factor))
+        dtfactor = step_factor(factor)
         for T in temperatures:
             if T > 0 and factor > 3:
                 continue
@@ -403,7 +437,8 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpres
         for factor in factors:
             if factor > 2 or (factor, 0.0) not in drags or (factor, KT) not in drags:
                 continue
-            nu_eff, nu_se = fluid_viscosity(os.path.join(work, f"viscosity_c{factor:g}"), factor)
+            # DT_FACTOR of the limit at c: half the runs' step at 30 v_th (as committed)
+            nu_eff, nu_se = fluid_viscosity(os.path.join(work, f"viscosity_c{factor:g}"), factor, DT_FACTOR)
             (K0, se0), (KT_, seT) = drags[(factor, 0.0)], drags[(factor, KT)]
             ratio = KT_ / K0
             lines.append(f"{15 * factor:<10g}{nu_eff:<8.2f}{nu_se:<7.2f}{nu_eff / NU:<11.3f}{ratio:<9.3f}"
