@@ -22,12 +22,13 @@ def save_png(fig, path):
     plt.close(fig)
 
 
-def write_table(path, header, rows):
-    """A results table: the header as one # line, then each row's numbers to 6 digits"""
+def write_table(path, header, rows, first=".6g"):
+    """A results table: the header as one # line, then each row's numbers to 6
+    digits (the first column in the format first)"""
     with open(path, "w") as f:
         f.write(f"# {header}\n")
         for row in rows:
-            f.write(" ".join(f"{x:.6g}" for x in row) + "\n")
+            f.write(" ".join([f"{row[0]:{first}}"] + [f"{x:.6g}" for x in row[1:]]) + "\n")
 
 
 def write_summary(path, case, check_lines):

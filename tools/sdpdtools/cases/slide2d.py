@@ -59,6 +59,7 @@ import numpy as np
 from ..lammps import TOP, run, read_fix_ave_time
 from ..report import results_dir, save_png, write_table
 from .. import stokes2d
+from .slide3d import crossing
 
 NAME = "slide2d"
 SUMMARY = "two disks sliding past each other: SPH alone vs the exact 2D Stokes force and torque"
@@ -91,9 +92,7 @@ def slide_run(work, box, s, dx=0.2, offset=OFFSET, nprocs=1, Re=0.1, beta_max=1.
     run(SCRIPT, wd, dict(data=data, dx=dx, offset=offset, Re=Re, beta_max=beta_max), nprocs=nprocs, reuse=True)
     rows = read_fix_ave_time(os.path.join(wd, "slide.dat"))
     offsets, gaps, lam, torque = rows[:, 1], rows[:, 2], rows[:, 4], rows[:, 5]
-    at_crossing = lambda y: float(np.interp(0.0, offsets[::-1], y[::-1]))
-    if abs(at_crossing(gaps) - s) > 1e-3 * max(s, 1.0):
-        raise RuntimeError(f"{NAME}: the gap at the crossing is {at_crossing(gaps)}, not {s}")
+    at_crossing = crossing(offsets, gaps, s, NAME)
     return at_crossing(lam), at_crossing(torque)
 
 

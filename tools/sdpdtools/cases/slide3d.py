@@ -97,14 +97,21 @@ def pass_rows(work, box, s, offset=OFFSET, nprocs=2, **settings):
     return tuple(rows[:, k] for k in range(1, 6))
 
 
+def crossing(offsets, gaps, s, case=NAME):
+    """The function y -> y at the crossing (offset 0, interpolated; the offsets
+    of a pass decrease), after checking that the gap there is s"""
+    at_crossing = lambda y: float(np.interp(0.0, offsets[::-1], y[::-1]))
+    if abs(at_crossing(gaps) - s) > 1e-3 * max(s, 1.0):      # the 5-step means bend it by ~1e-4
+        raise RuntimeError(f"{case}: the gap at the crossing is {at_crossing(gaps)}, not {s}")
+    return at_crossing
+
+
 def slide_run(work, box, s, offset=OFFSET, nprocs=2):
     """One pass at gap s in box (a finished run is reused): lambda = F/(6 pi eta
     a W) across the line of centres when the spheres pass each other, and the
     force along it then, in the same units."""
     offsets, gaps, force, lam, normal = pass_rows(work, box, s, offset, nprocs)
-    at_crossing = lambda y: float(np.interp(0.0, offsets[::-1], y[::-1]))
-    if abs(at_crossing(gaps) - s) > 1e-3 * max(s, 1.0):      # the 5-step means bend it by ~1e-4
-        raise RuntimeError(f"{NAME}: the gap at the crossing is {at_crossing(gaps)}, not {s}")
+    at_crossing = crossing(offsets, gaps, s)
     # the normal force jumps as boundary particles pass fluid ones: its mean near the crossing
     near = (offsets > 0.0) & (offsets < 0.1 * offset)
     return at_crossing(lam), float(np.mean(normal[near])) * at_crossing(lam) / at_crossing(force)

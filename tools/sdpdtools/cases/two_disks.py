@@ -91,7 +91,7 @@ import subprocess
 import numpy as np
 
 from ..lammps import TOP, run, read_rows
-from ..report import Verdicts, results_dir, save_png
+from ..report import Verdicts, results_dir, save_png, write_table
 from .. import stokes2d, stokes_channel
 
 NAME = "two_disks"
@@ -269,10 +269,19 @@ def read_committed(name):
 def write_trajectory(name, header, strain, *paths):
     """results/NAME.dat: one header line, then per strain x_rel y_rel of each
     path (complex c2 - c1; the simulation's first, as read_committed reads it)"""
-    with open(os.path.join(results_dir(NAME), f"{name}.dat"), "w") as f:
-        f.write(f"# {header}\n")
-        for k, s in enumerate(strain):
-            f.write(f"{s:.5g} " + " ".join(f"{p[k].real:.6g} {p[k].imag:.6g}" for p in paths) + "\n")
+    rows = [[s] + [x for p in paths for x in (p[k].real, p[k].imag)] for k, s in enumerate(strain)]
+    write_table(os.path.join(results_dir(NAME), f"{name}.dat"), header, rows, first=".5g")
+
+
+def smallest_gap(r):
+    """The smallest surface gap along a relative path r = c2 - c1 (units of a)"""
+    return float(np.min(abs(r))) - 2.0
+
+
+def draw_excluded(axis, label="excluded: |r| < 2a"):
+    """Shade the disk |r| < 2a that the relative position cannot enter"""
+    t = np.linspace(0, 2 * np.pi, 200)
+    axis.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label=label)
 
 
 def write_report(filename, lines):
@@ -332,9 +341,8 @@ def full(work, v, runs=None, committed=False):
             axis.plot(r_free.real, r_free.imag, "k:", lw=1.0)
     ax.plot([], [], "k-", label="Stokes in the same channel (boundary integrals)")
     ax.plot([], [], "k:", label="two-cylinder Stokes flow, unbounded (collocation)")
-    t = np.linspace(0, 2 * np.pi, 200)
     for axis in (ax, zoom):
-        axis.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a" if axis is ax else None)
+        draw_excluded(axis, label="excluded: |r| < 2a" if axis is ax else None)
         axis.set_aspect("equal")
         axis.set_xlabel("x_rel / a (flow direction)")
         axis.set_ylabel("y_rel / a")
@@ -425,8 +433,8 @@ def deep_start_study(work, finished=None, committed=False):
         r_ref = confined_reference(r_sim[0], strain, box,
                                    cache=os.path.join(work, f"confined_deep_box{box:g}_to{strain[-1]:.0f}.dat"))
         compare(v, f"{NAME} deep start", label, strain, r_sim, r_ref)
-        gaps.append(f"#   {label}: smallest gap {np.min(abs(r_sim)) - 2.0:.3f} a (Stokes in the channel "
-                    f"{np.min(abs(r_ref)) - 2.0:.3f} a)")
+        gaps.append(f"#   {label}: smallest gap {smallest_gap(r_sim):.3f} a (Stokes in the channel "
+                    f"{smallest_gap(r_ref):.3f} a)")
         write_trajectory(name, f"{label}: closed start {DEEP_START}, dx 0.2, SETUP, {factor:g} x the case's "
                          "rate: strain  "
                          "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a",
@@ -439,8 +447,7 @@ def deep_start_study(work, finished=None, committed=False):
             ax.plot(r_ref.real, r_ref.imag, "-", lw=1.2, color=line.get_color(), label=f"Stokes, box {box:g} channel")
             turn.plot(strain, np.degrees(np.angle(r_ref)), "-", lw=1.2, color=line.get_color(),
                       label=f"Stokes, box {box:g} channel")
-    t = np.linspace(0, 2 * np.pi, 200)
-    ax.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
+    draw_excluded(ax)
     ax.axhline(0.0, color="0.6", lw=0.5)
     ax.set_aspect("equal")
     ax.set_xlim(-0.5, 3.0)
@@ -486,12 +493,12 @@ def lubrication_off_study(work, committed=False):
         r_ref = confined_reference(r_sim[0], strain, 20.0,
                                    cache=os.path.join(work, f"confined_open_box20_to{strain[-1]:.0f}.dat"))
         compare(v, f"{NAME} lubrication off", label, strain, r_sim, r_ref)
-        gaps.append(f"#   {label:<25} smallest gap {np.min(abs(r_sim)) - 2.0:.3f} a")
+        gaps.append(f"#   {label:<25} smallest gap {smallest_gap(r_sim):.3f} a")
         if name == "open_nolub":
             write_trajectory(name, "20-box open start, dx 0.2, SETUP, the case's rate, lub no (no fix "
                              "lubricate/split): strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes in the "
                              "same channel), units of a", strain, r_sim, r_ref)
-    gaps.append(f"#   {'Stokes in the channel':<25} smallest gap {np.min(abs(r_ref)) - 2.0:.3f} a")
+    gaps.append(f"#   {'Stokes in the channel':<25} smallest gap {smallest_gap(r_ref):.3f} a")
     lines += v.lines + gaps
     write_report("open_nolub.txt", lines)
 
@@ -618,10 +625,9 @@ def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed
                              strain, r_sim, r_ref)
         for axis in (ax, zoom):
             axis.plot(r_sim.real, r_sim.imag, "-", lw=1.2, label=f"SDPD, {name}")
-    t = np.linspace(0, 2 * np.pi, 200)
     for axis in (ax, zoom):
         axis.plot(r_ref.real, r_ref.imag, "k--", lw=1.5, label="Stokes in the same channel")
-        axis.fill(2 * np.cos(t), 2 * np.sin(t), color="0.85", label="excluded: |r| < 2a")
+        draw_excluded(axis)
         axis.axhline(0.0, color="0.6", lw=0.5)
         axis.set_xlabel("x_rel / a (flow direction)")
         axis.set_ylabel("y_rel / a")
