@@ -60,6 +60,15 @@ Resolution: a/dx = 6 instead of 5 (6-box, from s = 1.7 a) raises lambda_perp by
 ~1 % and lambda_par by ~0.7 % at s = 0.7-1.0 a.
 Session 16 compared the 8-box with linear superposition and found 6-8 % low:
 that was mostly the reference (the upper wall overstated, the images left out).
+
+Why not with noise (estimate, session 33): in the smallest box here (6 x 10 x
+6, ~45 000 particles) a thermal run at 15 v_th takes 4500 steps per time unit,
+~730 s on one core at the measured 3.6 us per particle-step. The short-time D
+at one gap from the MSD at a lag of 0.2 (10 velocity relaxation times; the
+sphere moves 0.05 a, well inside the gap) has a relative standard error of
+about sqrt(2 lag/(3 T)) (Qian, Sheetz & Elson 1991), so 3 % normal to the wall
+needs T ~ 150 time units: ~30 h per gap (with the sphere held near it by a
+soft trap), over 100 h for the checked gaps, against the ~2 h of this case.
 """
 import math
 import os
