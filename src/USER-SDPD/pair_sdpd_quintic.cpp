@@ -91,18 +91,7 @@ PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
 PairSDPDQuintic::~PairSDPDQuintic()
 {
   if (copymode) return;
-  memory->destroy(numdens);
-  memory->destroy(selfdens);
-  memory->destroy(outsidedens);
-  memory->destroy(fluidfrac);
-  memory->destroy(bpterm);
-  memory->destroy(massdens);
-  memory->destroy(pressure);
-  memory->destroy(pterm);
-  memory->destroy(invd2);
-  memory->destroy(fcheck);
-  memory->destroy(moments);
-  memory->destroy(isocoef);
+  destroy_peratom();
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -917,10 +906,8 @@ void PairSDPDQuintic::allocate()
   kernels.assign((n + 1) * (n + 1), QuinticKernel());
 }
 
-void PairSDPDQuintic::grow_peratom()
+void PairSDPDQuintic::destroy_peratom()
 {
-  if (atom->nmax <= nmax && (!isotropic || moments)) return;
-  nmax = atom->nmax;
   memory->destroy(numdens);
   memory->destroy(selfdens);
   memory->destroy(outsidedens);
@@ -933,6 +920,15 @@ void PairSDPDQuintic::grow_peratom()
   memory->destroy(fcheck);
   memory->destroy(moments);
   memory->destroy(isocoef);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDQuintic::grow_peratom()
+{
+  if (atom->nmax <= nmax && (!isotropic || moments)) return;
+  nmax = atom->nmax;
+  destroy_peratom();
   memory->create(numdens, nmax, "pair:numdens");
   memory->create(selfdens, nmax, "pair:selfdens");
   memory->create(outsidedens, nmax, "pair:outsidedens");

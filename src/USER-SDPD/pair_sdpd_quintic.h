@@ -144,6 +144,7 @@ class PairSDPDQuintic : public Pair {
 
   void allocate();
   void grow_peratom();
+  void destroy_peratom();
   void compute_density();
   [[noreturn]] void same_position_error(int i, int j);
   void add_pair_moments(int i, int first, int last);

@@ -53,21 +53,19 @@ class Verdicts:
         if error_pct is None:
             error_pct = 100.0 * abs(measured - reference) / abs(reference)
         ok = error_pct <= limit_pct
-        self.failed += not ok
-        label = f"{case}{' ' + what if what else ''}"
-        line = (f"{label}: measured {measured:{fmt}}, reference {reference:{fmt}}, "
-                f"error {error_pct:.3g}% (limit {limit_pct:g}%) {'PASS' if ok else 'FAIL'}")
-        print(line, flush=True)
-        self.lines.append(line)
-        return ok
+        return self._record(case, what, ok, f"measured {measured:{fmt}}, reference {reference:{fmt}}, "
+                                            f"error {error_pct:.3g}% (limit {limit_pct:g}%)")
 
     def check_abs(self, case, measured, limit, what=""):
         """For quantities whose reference is 0: measured X, reference 0, limit L."""
         ok = abs(measured) <= limit
+        return self._record(case, what, ok, f"measured {measured:.4g}, reference 0, error {abs(measured):.4g} "
+                                            f"(limit {limit:.3g})")
+
+    def _record(self, case, what, ok, figures):
+        """Print and keep the line 'CASE WHAT: FIGURES PASS|FAIL'; returns ok"""
         self.failed += not ok
-        label = f"{case}{' ' + what if what else ''}"
-        line = (f"{label}: measured {measured:.4g}, reference 0, error {abs(measured):.4g} "
-                f"(limit {limit:.3g}) {'PASS' if ok else 'FAIL'}")
+        line = f"{case}{' ' + what if what else ''}: {figures} {'PASS' if ok else 'FAIL'}"
         print(line, flush=True)
         self.lines.append(line)
         return ok
@@ -80,9 +78,5 @@ class Verdicts:
     def check_decreasing(self, case, errors_pct, what="convergence", slack=1.05):
         """Errors must not grow under refinement (within a 5 % slack for round-off)."""
         ok = all(e2 <= e1 * slack for e1, e2 in zip(errors_pct, errors_pct[1:]))
-        self.failed += not ok
         seq = " > ".join(f"{e:.3g}%" for e in errors_pct)
-        line = f"{case} {what}: measured errors {seq}, reference decreasing {'PASS' if ok else 'FAIL'}"
-        print(line, flush=True)
-        self.lines.append(line)
-        return ok
+        return self._record(case, what, ok, f"measured errors {seq}, reference decreasing")
