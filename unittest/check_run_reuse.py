@@ -4,9 +4,11 @@ unfinished log run it (a variable passed with the input's index default is the
 run without it), and so do an edited input, a data file (named by a
 variable) whose content changed and a rebuilt lmp; a data file written again
 with the same content does not, nor does moving the run folder with its data
-file; a folder whose run is still active is refused.
+file; a folder whose run is still active is refused; a finished run that a
+run with other settings replaces is first copied to FOLDER.replaced-N.
 Arguments: tools folder, lmp binary, scratch folder.
 Prints "run_reuse: OK" when all hold."""
+import glob
 import os
 import shutil
 import sys
@@ -17,6 +19,8 @@ from sdpdtools import lammps  # noqa: E402
 
 os.environ["SDPD_LMP"] = sys.argv[2]
 work = scratch_folder(sys.argv[3])
+for old in glob.glob(work + ".replaced-*"):
+    shutil.rmtree(old)
 script = os.path.join(work, "in.count")
 with open(script, "w") as f:
     # every real run appends one line to runs.txt, so the number of lines counts them
@@ -35,6 +39,9 @@ lammps.run(script, work, dict(x="1"), reuse=True)
 expect(runs() == 1, f"x passed with the input's default, or not at all, is one run: {runs()} run(s) (1)")
 lammps.run(script, work, dict(x=2), reuse=True)
 expect(runs() == 2, f"another value: {runs()} runs (2)")
+kept = os.path.join(work + ".replaced-1", "runs.txt")
+expect(os.path.exists(kept) and open(kept).read() == "x 1\n" and not os.path.exists(work + ".replaced-2"),
+       "the finished run with x 1 is kept in FOLDER.replaced-1 before x 2 replaces it")
 lammps.run(script, work, dict(x=2))
 expect(runs() == 3, f"reuse off: {runs()} runs (3)")
 with open(os.path.join(work, "log.lammps"), "a") as f:
@@ -95,4 +102,8 @@ lammps.run(script, work, dict(x=4, data="data.txt"), reuse=True)
 os.utime(rebuilt, ns=(os.stat(rebuilt).st_atime_ns, os.stat(rebuilt).st_mtime_ns + 10 ** 9))
 lammps.run(script, work, dict(x=4, data="data.txt"), reuse=True)
 expect(runs() == 10, f"the same lmp unchanged, then rebuilt (newer): {runs()} runs (10)")
+replaced = len(glob.glob(work + ".replaced-*"))
+expect(replaced == 6, f"finished runs kept before they were replaced: {replaced} (6)")
+for old in glob.glob(work + ".replaced-*"):
+    shutil.rmtree(old)
 finish("run_reuse")

@@ -32,15 +32,18 @@ def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=Non
     """Run one LAMMPS input in workdir with -var NAME VALUE pairs; return the log text.
     reuse: return the log of a finished run in workdir of the same input with the
     same variables instead (LOG.key records them, see run_key) - for long
-    validation runs."""
+    validation runs; a finished run there with other settings (or another lmp)
+    is copied aside first (keep_replaced), not overwritten."""
     os.makedirs(workdir, exist_ok=True)
     args = []
     for name, value in (variables or {}).items():
         args += ["-var", name, str(value)]
     logpath, keypath = os.path.join(workdir, log), os.path.join(workdir, log + ".key")
     key = run_key(script, variables or {}, workdir)
-    if reuse and os.path.exists(keypath) and open(keypath).read() == key and finished(logpath):
-        return open(logpath).read()
+    if reuse and os.path.exists(keypath) and finished(logpath):
+        if open(keypath).read() == key:
+            return open(logpath).read()
+        keep_replaced(workdir)
     pidpath = os.path.join(workdir, log + ".pid")
     guard_active_run(pidpath)
     if os.path.exists(keypath):
@@ -61,6 +64,18 @@ def run(script, workdir, variables=None, nprocs=1, log="log.lammps", timeout=Non
     with open(keypath, "w") as f:
         f.write(key)
     return text
+
+
+def keep_replaced(workdir):
+    """Copy the folder of a finished run that is about to be replaced to
+    WORKDIR.replaced-N (the first free N): a long validation run is not lost
+    to a changed setting or a rebuilt lmp by mistake."""
+    n = 1
+    while os.path.exists(f"{workdir}.replaced-{n}"):
+        n += 1
+    shutil.copytree(workdir, f"{workdir}.replaced-{n}")
+    print(f"note: the finished run in {workdir} has other settings or another lmp; "
+          f"it is kept in {workdir}.replaced-{n} and run again", flush=True)
 
 
 def _digest(path):
