@@ -302,10 +302,16 @@ def trajectory_of(key, finished, committed_name, run_it):
     return run_it()
 
 
-def full_cases():
-    """The runs of the full case: (name, simulate's settings, label)"""
+def full_cases(fine_open=True):
+    """The runs of the full case: (name, simulate's settings, label); fine_open:
+    with the open start at dx 0.1 in the 20-box (~5 h on one core, run in parts
+    by simulate_in_parts; session 33)"""
     cases = [(name, dict(offset=o, nstrain=n, box=20.0, **SETUP), "dx = 0.2, box 20")
              for name, (o, n) in TRAJECTORIES.items()]
+    if fine_open:
+        offset, nstrain = TRAJECTORIES["open"]
+        cases.append(("open_dx0.1_box20", dict(offset=offset, nstrain=nstrain, box=20.0, dx=0.1, tag="_box20",
+                                               **SETUP), "dx = 0.1, box 20"))
     cases += [(f"closed_dx{dx:g}_box12", dict(BOX12, dx=dx, **SETUP), f"dx = {dx:g}, box 12") for dx in (0.2, 0.1)]
     offset, nstrain = TRAJECTORIES["closed"]
     cases.append(("closed_box40", dict(offset=offset, nstrain=nstrain, box=40.0, tag="_box40", **SETUP),
@@ -315,7 +321,8 @@ def full_cases():
 
 def full(work, v, runs=None, committed=False):
     """runs: optional {name: centres.dat} of finished runs with these parameters
-    (name = closed, open, closed_dx0.2_box12, closed_dx0.1_box12, closed_box40)
+    (name = closed, open, open_dx0.1_box20, closed_dx0.2_box12,
+    closed_dx0.1_box12, closed_box40)
     instead of running them;
     committed: take every trajectory not in runs from results/NAME.dat (to
     report again without the runs)."""
@@ -370,7 +377,7 @@ def boundary_pressure_study(work, finished=None):
              "two_disks.boundary_pressure_study('W')\" (PYTHONPATH=tools)"]
     os.makedirs(work, exist_ok=True)
     v = Verdicts()
-    for name, kw, label in full_cases():
+    for name, kw, label in full_cases(fine_open=False):
         for bpressure in ("neumann", "hamiltonian"):
             hamiltonian = dict(kw, tag=kw.get("tag", "") + "_hamiltonian", bpressure=bpressure)
             strain, r_sim = trajectory_of(name, finished if bpressure == "hamiltonian" else {},
