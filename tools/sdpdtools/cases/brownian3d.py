@@ -360,7 +360,8 @@ def report(work, v, runs, seeds, tend):
           f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information)", flush=True)
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "brownian3d.dat"), "w") as f:
-        f.write(f"# L {L:g} C {C:.5f} dx {DX:.6g} nu {NU:g} kT {KT:g} c/v_th {FULL_CFAC:g}; runs {len(seeds)} x {tend:g} time units, "
+        f.write(f"# L {L:g} C {C:.5f} dx {DX:.6g} nu {NU:g} kT {KT:g} c/v_th {FULL_CFAC:g}; "
+                f"runs {len(seeds)} x {tend:g} time units, "
                 f"tau = {TAU:.5g}\n# quantity  measured  standard_error  reference\n")
         for key, refval in (("D", ref["D"]), ("Dr", ref["Dr_free"]), ("v2", ref["v2"]), ("w2", ref["w2"])):
             f.write(f"{key} {res[key][0]:.6g} {res[key][1]:.3g} {refval:.6g}\n")
