@@ -141,6 +141,7 @@ def runs_step():
 # runs' (0.30 of the viscous limit, below the limit over beta_max, 1/3).
 FULL_SOUND_FACTOR = 3.0
 FULL_CFAC, FULL_DT_FACTOR = 15.0 * FULL_SOUND_FACTOR, step_factor(FULL_SOUND_FACTOR)
+FULL_TAG = f"_c{FULL_CFAC:g}"            # the full case's run and reference folders end in it
 SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
@@ -307,7 +308,7 @@ QUICK_LIMITS = dict(v2=15.0, w2=15.0)   # block errors 3-6 % in 1.5 time units
 
 
 def run_dir(work, seed):
-    return os.path.join(work, f"seed{seed}_beta{BETA_MAX:g}_c{FULL_CFAC:g}")
+    return os.path.join(work, f"seed{seed}_beta{BETA_MAX:g}{FULL_TAG}")
 
 
 def full(work, v, seeds=SEEDS, tend=TEND):
@@ -329,10 +330,9 @@ def report(work, v, runs, seeds, tend):
     import matplotlib.pyplot as plt
     res = analyse(runs)
     ref = references(res["total_mass"])
-    tag = f"_c{FULL_CFAC:g}"
-    D_dx, D_dx_se = held_sphere_einstein(os.path.join(work, "drag-T0" + tag), 0.0, EINSTEIN_BLOCKS)
-    D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal" + tag), KT, THERMAL_DRAG_BLOCKS)
-    nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity" + tag))
+    D_dx, D_dx_se = held_sphere_einstein(os.path.join(work, "drag-T0" + FULL_TAG), 0.0, EINSTEIN_BLOCKS)
+    D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal" + FULL_TAG), KT, THERMAL_DRAG_BLOCKS)
+    nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity" + FULL_TAG))
     D_eff = ref["D"] * NU / nu_eff
     case = (f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau, "
             f"c = {FULL_CFAC:g} v_th)")
