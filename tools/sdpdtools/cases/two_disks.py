@@ -393,21 +393,22 @@ def boundary_pressure_study(work, finished=None):
 # (0, 2.05 a) Stokes' orbit crosses y_rel = 0 at strain 4.7-5.0 with a
 # smallest gap of 0.043-0.05 a, and its crossing moves 3 % for +0.24 % in y0
 # (the case's (0, 2.1 a): 6.8 %); the (box, multiple of the case's shear
-# rate, further in.two_disks settings) run at dx 0.2 (the half rate: is the
-# late turn the fluid's inertia? the no-slip cap beta_max 10, which carries
-# the 2D sliding force down to r_c/4 (slide2d), with s_c = r_c/2 and r_c/4)
+# rate, further in.two_disks settings) run at dx 0.2 unless the settings give
+# dx (the half rate: is the late turn the fluid's inertia? the no-slip cap
+# beta_max 10, which carries the 2D sliding force down to r_c/4 (slide2d),
+# with s_c = r_c/2 and r_c/4; dx 0.1: does the turn converge with resolution?)
 # and the strains
 DEEP_START = (0.0, 2.05)
 DEEP_RUNS = ((20.0, 1.0, {}), (40.0, 1.0, {}), (20.0, 0.5, {}), (20.0, 1.0, {"beta_max": 10.0}),
              (20.0, 1.0, {"beta_max": 10.0, "sc_rc": 0.25}))
-DEEP_TAGS = {"beta_max": "beta", "sc_rc": "sc"}
+DEEP_TAGS = {"beta_max": "beta", "sc_rc": "sc", "dx": "dx"}
 DEEP_STRAINS = 8.0
 
 
 def deep_start_study(work, finished=None, committed=False):
     """results/deep_start.txt and .png, deep_start_boxB[_rateFx].dat: the
-    closed start DEEP_START at dx 0.2 with the full case's settings (SETUP)
-    for DEEP_RUNS (box, multiple of the case's rate, settings), each against
+    closed start DEEP_START at dx 0.2 (unless a run's settings give dx) with
+    the full case's settings (SETUP) for DEEP_RUNS (box, multiple of the case's rate, settings), each against
     Stokes flow in its channel with full()'s checks and the smallest gap.
     finished: {results name: centres.dat} of runs already made (name as
     deep_start_box20_rate0.5x); committed: the others from the results .dat;
@@ -418,7 +419,8 @@ def deep_start_study(work, finished=None, committed=False):
     import matplotlib.pyplot as plt
     finished = finished or {}
     os.makedirs(work, exist_ok=True)
-    lines = [f"# two_disks (M1): the closed start {DEEP_START} a, dx 0.2, SETUP, the case's rate (and half of it), "
+    lines = [f"# two_disks (M1): the closed start {DEEP_START} a, dx 0.2 unless a run says otherwise, SETUP, "
+             "the case's rate (and half of it), "
              "against Stokes flow in the same channel",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
              "two_disks.deep_start_study('W')\" (PYTHONPATH=tools; committed=True reports the committed "
@@ -442,7 +444,8 @@ def deep_start_study(work, finished=None, committed=False):
         compare(v, f"{NAME} deep start", label, strain, r_sim, r_ref)
         gaps.append(f"#   {label}: smallest gap {smallest_gap(r_sim):.3f} a (Stokes in the channel "
                     f"{smallest_gap(r_ref):.3f} a)")
-        write_trajectory(name, f"{label}: closed start {DEEP_START}, dx 0.2, SETUP, {factor:g} x the case's "
+        write_trajectory(name, f"{label}: closed start {DEEP_START}, dx {settings.get('dx', 0.2):g}, SETUP, "
+                         f"{factor:g} x the case's "
                          "rate: strain  "
                          "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a",
                          strain, r_sim, r_ref)
@@ -461,7 +464,8 @@ def deep_start_study(work, finished=None, committed=False):
     ax.set_ylim(-1.5, 2.3)
     ax.set_xlabel("x_rel / a (flow direction)")
     ax.set_ylabel("y_rel / a")
-    ax.set_title(f"M1 closed start {DEEP_START} a, dx 0.2: trajectory against Stokes in each channel", fontsize=9)
+    ax.set_title(f"M1 closed start {DEEP_START} a, dx 0.2 unless labelled: trajectory against Stokes in each channel",
+                 fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
     turn.axhline(0.0, color="0.6", lw=0.5)
     turn.set_xlabel("strain")
