@@ -385,8 +385,7 @@ def boundary_pressure_study(work, finished=None):
                                           lambda: simulate(work, name.split("_")[0], **hamiltonian))
             r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
             compare(v, f"{NAME} {bpressure}", name, strain, r_sim, r_ref)
-    with open(os.path.join(results_dir(NAME), "boundary_pressure.txt"), "w") as f:
-        f.write("\n".join(lines + v.lines) + "\n")
+    write_report("boundary_pressure.txt", lines + v.lines)
 
 
 # a closed start deeper in the closed band (design question 11): from
