@@ -159,9 +159,10 @@ def tracers(atoms, centre):
     return [int(ids[outer][np.argmax(r[outer, k] / norm[outer])]) for k in range(3)]
 
 
-def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=FULL_DT_FACTOR, cfac=FULL_CFAC):
+def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=FULL_DT_FACTOR, cfac=FULL_CFAC,
+             bpressure="neumann"):
     """Run (or reuse the finished run in work with the same settings) and read
-    it; c = cfac v_th."""
+    it; c = cfac v_th, bpressure the pair's boundary_pressure."""
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "data.sphere")
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "3", "--box", repr(L), repr(L), repr(L),
@@ -171,7 +172,8 @@ def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=F
     atoms = data_atoms(data)
     t1, t2, t3 = tracers(atoms, np.full(3, L / 2))
     run(SCRIPT, work, dict(data=data, dim=3, L=L, dx=DX, nu=NU, T=KT, tracer=t1, tracer2=t2, tracer3=t3,
-                           tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor, cfac=cfac),
+                           tend=tend, seed=seed, teq=teq, beta_max=beta_max, dtfactor=dt_factor, cfac=cfac,
+                           bpressure=bpressure),
         nprocs=nprocs, reuse=True)
     return trajectory(os.path.join(work, "trajectory.dat"), cell_mass(data, DX, 3, SPHERE))
 
