@@ -8,7 +8,9 @@ Zick & Homsy's exact drag), a/dx = 5.04 (bcc fluid of 12 cells per side; the
 boundary shell, r_c = 0.79 thick, fills most of the sphere), kB T = 1, nu =
 20, beta_max 3 (see BETA_MAX), pb 0 (the pair's default) and, since session
 33, c = 45 v_th (FULL_CFAC; validation.md's T1 has 15 v_th) at the sound limit
-of the time step. Cost: ~40 time units (3500 tau) per hour per core, a seed
+of the time step and, since session 34, boundary_pressure hamiltonian
+(FULL_BPRESSURE; with neumann the free sphere was 5.2-5.4 % hot at 45 v_th,
+as T1's disk is at high c). Cost: ~40 time units (3500 tau) per hour per core, a seed
 ~1.4 h. Re = V_th a/nu = 0.025, Ma = V_th/c = 0.001, Sc = nu/D ~ 3 10^4.
 Why 45 v_th: at 15 v_th (sessions 17-32) the drag of the sphere held fixed
 was 11 % below Zick & Homsy's at T = 0 and at kB T = 1 alike, and D came out
@@ -141,7 +143,12 @@ def runs_step():
 # runs' (0.30 of the viscous limit, below the limit over beta_max, 1/3).
 FULL_SOUND_FACTOR = 3.0
 FULL_CFAC, FULL_DT_FACTOR = 15.0 * FULL_SOUND_FACTOR, step_factor(FULL_SOUND_FACTOR)
-FULL_TAG = f"_c{FULL_CFAC:g}"            # the full case's run and reference folders end in it
+# and its boundary pressure (session 34): with neumann the free sphere is 5.2-5.4 %
+# hot at 45 v_th (two seeds of 55 time units; +1.2 % at 15 v_th), the heating
+# that grows with c as in T1; with hamiltonian +1.4 +- 1.2 % (12 time units)
+FULL_BPRESSURE = "hamiltonian"
+FULL_TAG = f"_c{FULL_CFAC:g}_{FULL_BPRESSURE}"   # the full case's run and drag folders end in it
+VISCOSITY_TAG = f"_c{FULL_CFAC:g}"               # the fluid alone has no boundary pressure
 SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
@@ -160,7 +167,7 @@ def tracers(atoms, centre):
 
 
 def simulate(work, tend, seed, nprocs=1, teq=1.0, beta_max=BETA_MAX, dt_factor=FULL_DT_FACTOR, cfac=FULL_CFAC,
-             bpressure="neumann"):
+             bpressure=FULL_BPRESSURE):
     """Run (or reuse the finished run in work with the same settings) and read
     it; c = cfac v_th, bpressure the pair's boundary_pressure."""
     os.makedirs(work, exist_ok=True)
@@ -248,16 +255,16 @@ HELD_V, HELD_SETTLE = 1.5, 2
 THERMAL_DRAG_BLOCKS, EINSTEIN_BLOCKS = 14, 8
 
 
-def held_sphere_einstein(work, T, blocks, c=None, dtfactor=FULL_DT_FACTOR, bpressure="neumann"):
+def held_sphere_einstein(work, T, blocks, c=None, dtfactor=FULL_DT_FACTOR, bpressure=FULL_BPRESSURE):
     """kB T/(eta K) and its standard error, K the drag of the sphere held fixed
     in the cell with the Brownian runs' pair settings, cap and time step
     (in.drag3d, flow driven by a body force g on the fluid; K = g M_total/<V>
     exactly, as the mean force balances g M_fluid), at temperature T: kB T = 1
     (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
     same model without noise; ~13 min for 8), blocks time units, reused when
-    finished. c, dtfactor (default: the full runs' FULL_CFAC v_th and time
-    step) and bpressure (the pair's boundary_pressure) are for
-    sound_speed_study."""
+    finished. c, dtfactor and bpressure (the pair's boundary_pressure;
+    default: the full runs' FULL_CFAC v_th, time step and FULL_BPRESSURE) are
+    for sound_speed_study."""
     L_box, dx, data = drag3d.setup(work, C, PER_SIDE, "bcc")
     assert abs(L_box - L) < 1e-12 and abs(dx - DX) < 1e-9 * DX, "drag3d's cell differs from this case's"
     total_mass = cell_mass(data, DX, 3, SPHERE)
@@ -301,7 +308,7 @@ def quick(work, v):
     equipartition of the sphere's translation and rotation, limits of about 3
     block errors."""
     res = analyse([simulate(os.path.join(work, "quick"), QUICK_TIME, SEEDS[0], teq=0.3, beta_max=DEFAULT_BETA_MAX,
-                            dt_factor=DEFAULT_DT_FACTOR, cfac=CFAC)], diffusion=False)
+                            dt_factor=DEFAULT_DT_FACTOR, cfac=CFAC, bpressure="neumann")], diffusion=False)
     check_equipartition(v, NAME + "-quick", res, references(res["total_mass"]), QUICK_LIMITS)
 
 
@@ -334,10 +341,10 @@ def report(work, v, runs, seeds, tend):
     ref = references(res["total_mass"])
     D_dx, D_dx_se = held_sphere_einstein(os.path.join(work, "drag-T0" + FULL_TAG), 0.0, EINSTEIN_BLOCKS)
     D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal" + FULL_TAG), KT, THERMAL_DRAG_BLOCKS)
-    nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity" + FULL_TAG))
+    nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity" + VISCOSITY_TAG))
     D_eff = ref["D"] * NU / nu_eff
     case = (f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau, "
-            f"c = {FULL_CFAC:g} v_th)")
+            f"c = {FULL_CFAC:g} v_th, boundary_pressure {FULL_BPRESSURE})")
     check_equipartition(v, case, res, ref, dict(v2=3.0, w2=3.0))
     D, D_se = res["D"]
     v.check(case, D, ref["D"], 3.0, fmt=".5g",
@@ -362,7 +369,8 @@ def report(work, v, runs, seeds, tend):
           f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information)", flush=True)
     out_dir = results_dir(NAME)
     with open(os.path.join(out_dir, "brownian3d.dat"), "w") as f:
-        f.write(f"# L {L:g} C {C:.5f} dx {DX:.6g} nu {NU:g} kT {KT:g} c/v_th {FULL_CFAC:g}; "
+        f.write(f"# L {L:g} C {C:.5f} dx {DX:.6g} nu {NU:g} kT {KT:g} c/v_th {FULL_CFAC:g} "
+                f"boundary_pressure {FULL_BPRESSURE}; "
                 f"runs {len(seeds)} x {tend:g} time units, "
                 f"tau = {TAU:.5g}\n# quantity  measured  standard_error  reference\n")
         for key, refval in (("D", ref["D"]), ("Dr", ref["Dr_free"]), ("v2", ref["v2"]), ("w2", ref["w2"])):
