@@ -19,8 +19,17 @@ from sdpdtools import lammps  # noqa: E402
 
 os.environ["SDPD_LMP"] = sys.argv[2]
 work = scratch_folder(sys.argv[3])
-for old in glob.glob(work + ".replaced-*"):
-    shutil.rmtree(old)
+
+
+def drop_replaced():
+    """Remove the FOLDER.replaced-N copies; return how many there were"""
+    copies = glob.glob(work + ".replaced-*")
+    for old in copies:
+        shutil.rmtree(old)
+    return len(copies)
+
+
+drop_replaced()
 script = os.path.join(work, "in.count")
 with open(script, "w") as f:
     # every real run appends one line to runs.txt, so the number of lines counts them
@@ -102,8 +111,6 @@ lammps.run(script, work, dict(x=4, data="data.txt"), reuse=True)
 os.utime(rebuilt, ns=(os.stat(rebuilt).st_atime_ns, os.stat(rebuilt).st_mtime_ns + 10 ** 9))
 lammps.run(script, work, dict(x=4, data="data.txt"), reuse=True)
 expect(runs() == 10, f"the same lmp unchanged, then rebuilt (newer): {runs()} runs (10)")
-replaced = len(glob.glob(work + ".replaced-*"))
+replaced = drop_replaced()
 expect(replaced == 6, f"finished runs kept before they were replaced: {replaced} (6)")
-for old in glob.glob(work + ".replaced-*"):
-    shutil.rmtree(old)
 finish("run_reuse")
