@@ -147,8 +147,8 @@ FULL_CFAC, FULL_DT_FACTOR = 15.0 * FULL_SOUND_FACTOR, step_factor(FULL_SOUND_FAC
 # hot at 45 v_th (two seeds of 55 time units; +1.2 % at 15 v_th), the heating
 # that grows with c as in T1; with hamiltonian +1.4 +- 1.2 % (12 time units)
 FULL_BPRESSURE = "hamiltonian"
-FULL_TAG = f"_c{FULL_CFAC:g}_{FULL_BPRESSURE}"   # the full case's run and drag folders end in it
-VISCOSITY_TAG = f"_c{FULL_CFAC:g}"               # the fluid alone has no boundary pressure
+VISCOSITY_TAG = f"_c{FULL_CFAC:g}"                    # the fluid alone has no boundary pressure
+FULL_TAG = f"{VISCOSITY_TAG}_{FULL_BPRESSURE}"        # the full case's run and drag folders end in it
 SPHERE = 4.0 * math.pi / 3.0
 C = SPHERE / L ** 3
 TAU = L * L / (4 * math.pi ** 2 * NU)
