@@ -154,6 +154,21 @@ sdpd_fix_error_test(thin-layer "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 
 sdpd_fix_error_test(thermal-beta "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
   "WARNING: Pair style sdpd/quintic: timestep 0.0001 exceeds the viscous limit over beta_max at T > 0, 6.25e-05"
   -var pair "sdpd/quintic 1 1 5 beta_max 20")
+# T > 0 with the Neumann boundary pressure and c = 300 = 30 thermal speeds sqrt(kB T/m)
+# of the fluid (m 0.01): the free solids would heat; hamiltonian and c = 150 (15) do not warn
+sdpd_fix_error_test(neumann-heating "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+  "WARNING: Pair style sdpd/quintic: sound speed is 30 thermal speeds of a fluid particle \\(above 20\\) at T > 0 with boundary_pressure neumann"
+  -var pair "sdpd/quintic 1 1 5" -var coeff "* * 1 300")
+function(sdpd_fix_no_warning_test name pair coeff)
+  add_test(NAME error:fix-${name}
+           COMMAND lmp -log none -echo none -in ${INPUTS}/in.walls-base
+                   -var fixargs "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
+                   -var pair "${pair}" -var coeff "${coeff}")
+  set_tests_properties(error:fix-${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "Loop time" FAIL_REGULAR_EXPRESSION "thermal speeds|ERROR")
+endfunction()
+sdpd_fix_no_warning_test(neumann-heating-hamiltonian "sdpd/quintic 1 1 5 boundary_pressure hamiltonian" "* * 1 300")
+sdpd_fix_no_warning_test(neumann-heating-c15 "sdpd/quintic 1 1 5" "* * 1 150")
 
 # ---- fix rigid/noslip-boundary: momentum of fluid + disk (full-solid mass) conserved
 add_test(NAME fix:disk-momentum COMMAND lmp -log none -echo none -in ${INPUTS}/in.disk-momentum)

@@ -44,6 +44,9 @@ namespace {
 enum { COMM_DENSITY, COMM_FORCE };
 // the cap of the isotropy weight's anisotropy |(alpha, beta)| (sdpd_isotropy.h)
 constexpr double ISOTROPY_CAP = 0.5;
+// above this c / sqrt(kB T/m) the Neumann boundary pressure heats free solids
+// by more than ~2 % (1.2 % at 15, 3 % at 30): check_neumann_heating() warns
+constexpr double NEUMANN_THERMAL_MACH_MAX = 20.0;
 
 const char cite_sdpd_quintic[] =
     "pair_style sdpd/quintic command: doi:10.1063/1.3676244\n\n"
@@ -78,7 +81,7 @@ PairSDPDQuintic::PairSDPDQuintic(LAMMPS *lmp) :
     cut(nullptr), nmax(0), numdens(nullptr), massdens(nullptr), pressure(nullptr), pterm(nullptr),
     invd2(nullptr), fcheck(nullptr), moments(nullptr), isocoef(nullptr), solid_list_step(-1),
     selfdens(nullptr), outsidedens(nullptr), fluidfrac(nullptr), bpterm(nullptr),
-    comm_mode(COMM_DENSITY), ncomm_density_reverse(1), dt_warned(0)
+    comm_mode(COMM_DENSITY), ncomm_density_reverse(1), dt_warned(0), neumann_checked(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sdpd_quintic);
   restartinfo = 1;
@@ -140,6 +143,7 @@ void PairSDPDQuintic::compute(int eflag, int vflag)
 
   if (vflag_fdotr) virial_fdotr_compute();
   if (check_every > 0 && update->ntimestep % check_every == 0) check_acceleration();
+  if (!neumann_checked) check_neumann_heating();
 }
 
 /* ----------------------------------------------------------------------
@@ -881,6 +885,39 @@ void PairSDPDQuintic::setup()
                    "beta_max at T > 0, {:.6g}: fluid-boundary friction is beta_max times a "
                    "fluid pair's", dt, dt_visc / beta_max);
   dt_warned = 0;
+  neumann_checked = 0;
+}
+
+/* ----------------------------------------------------------------------
+   at the first step of a run (the fix fills solid[] after setup()):
+   the Neumann boundary pressure p_b = p_f is not an energy's gradient, and
+   at T > 0 it heats free solids the more, the stiffer the fluid (a disk
+   +1.2, +3.0, +8.8 % at c = 15, 30, 60 thermal speeds of a fluid particle,
+   a sphere +5.2 % at 45: validation cases brownian and brownian3d)
+------------------------------------------------------------------------- */
+
+void PairSDPDQuintic::check_neumann_heating()
+{
+  neumann_checked = 1;
+  const double kT = thermal_energy();
+  if (!solids || kT <= 0.0 || boundary_pressure != BP_NEUMANN) return;
+  const int *const type = atom->type;
+  const double *const rmass = atom->rmass;
+  const double *const mass = atom->mass;
+  double mach_local = 0.0;    // c over the thermal speed sqrt(kB T/m) of a fluid particle
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (solid[i] >= 0) continue;
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    mach_local = MAX(mach_local, soundspeed[type[i]] * std::sqrt(m / kT));
+  }
+  double mach;
+  MPI_Allreduce(&mach_local, &mach, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (mach > NEUMANN_THERMAL_MACH_MAX && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style sdpd/quintic: sound speed is {:.3g} thermal speeds of a fluid "
+                   "particle (above {:g}) at T > 0 with boundary_pressure neumann, which heats "
+                   "free solids by a few percent; use boundary_pressure hamiltonian",
+                   mach, NEUMANN_THERMAL_MACH_MAX);
 }
 
 /* ---------------------------------------------------------------------- */

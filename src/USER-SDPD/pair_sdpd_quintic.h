@@ -141,6 +141,7 @@ class PairSDPDQuintic : public Pair {
   int comm_mode;       // what pack/unpack of comm carry
   int ncomm_density_reverse;    // values per atom of the density pass's reverse comm
   int dt_warned;
+  int neumann_checked;    // check_neumann_heating() done for this run
 
   void allocate();
   void grow_peratom();
@@ -163,6 +164,7 @@ class PairSDPDQuintic : public Pair {
   double boundary_density(int i, double m) const;
   template <int FORM, int THERMAL, int SOLIDS, int ISO> void compute_forces();
   void check_acceleration();
+  void check_neumann_heating();
   double thermal_energy() const;
   const SDPD::QuinticKernel *kernel_row(int itype) const;    // kernels of (itype, *)
 };
