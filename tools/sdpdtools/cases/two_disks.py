@@ -99,6 +99,7 @@ SUMMARY = "M1: two disks in shear, closed and open relative trajectories vs 2D S
 SCRIPT = os.path.join(TOP, "examples", "validation", NAME, "in.two_disks")
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
 GAMMADOT = 0.10575
+DX = 0.2                 # the case's resolution, unless a run says otherwise
 
 # name: (offset of disk 2 from disk 1 at the start, strains to run)
 TRAJECTORIES = {"closed": ((0.0, 2.1), 14.0), "open": ((-6.0, 0.9), 15.0)}
@@ -131,7 +132,7 @@ def prepare(work, name, offset, box, dx, hdx, tag):
     return wd, data
 
 
-def simulate(work, name, offset, nstrain, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1,
+def simulate(work, name, offset, nstrain, box=20.0, dx=DX, gammadot=GAMMADOT, nprocs=1,
              hdx=1.5, tag="", **pair_vars):
     """pair_vars: further -var settings of in.two_disks (isotropic, beta_max, sc_rc, lub, relax, pb)"""
     wd, data = prepare(work, name, offset, box, dx, hdx, tag)
@@ -145,7 +146,7 @@ RESTARTS = ("two.restart.a", "two.restart.b", "two.restart.last")
 REACHED_END = re.compile(r"two_disks: step (\d+) of \1\b")
 
 
-def simulate_in_parts(work, name, offset, nstrain, walltime, box=20.0, dx=0.2, gammadot=GAMMADOT, nprocs=1,
+def simulate_in_parts(work, name, offset, nstrain, walltime, box=20.0, dx=DX, gammadot=GAMMADOT, nprocs=1,
                       hdx=1.5, tag="", **pair_vars):
     """simulate() for runs longer than a session: one part of at most walltime
     seconds of shear (the relaxation, in the first part, is not limited),
@@ -418,7 +419,7 @@ def deep_start_study(work, finished=None, committed=False):
     import matplotlib.pyplot as plt
     finished = finished or {}
     os.makedirs(work, exist_ok=True)
-    lines = [f"# two_disks (M1): the closed start {DEEP_START} a, dx 0.2 unless a run says otherwise, SETUP, "
+    lines = [f"# two_disks (M1): the closed start {DEEP_START} a, dx {DX:g} unless a run says otherwise, SETUP, "
              "the case's rate (and half of it), "
              "against Stokes flow in the same channel",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
@@ -443,7 +444,7 @@ def deep_start_study(work, finished=None, committed=False):
         compare(v, f"{NAME} deep start", label, strain, r_sim, r_ref)
         gaps.append(f"#   {label}: smallest gap {smallest_gap(r_sim):.3f} a (Stokes in the channel "
                     f"{smallest_gap(r_ref):.3f} a)")
-        write_trajectory(name, f"{label}: closed start {DEEP_START}, dx {settings.get('dx', 0.2):g}, SETUP, "
+        write_trajectory(name, f"{label}: closed start {DEEP_START}, dx {settings.get('dx', DX):g}, SETUP, "
                          f"{factor:g} x the case's "
                          "rate: strain  "
                          "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a",
@@ -463,7 +464,7 @@ def deep_start_study(work, finished=None, committed=False):
     ax.set_ylim(-1.5, 2.3)
     ax.set_xlabel("x_rel / a (flow direction)")
     ax.set_ylabel("y_rel / a")
-    ax.set_title(f"M1 closed start {DEEP_START} a, dx 0.2 unless labelled: trajectory against Stokes in each channel",
+    ax.set_title(f"M1 closed start {DEEP_START} a, dx {DX:g} unless labelled: trajectory against Stokes in each channel",
                  fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
     turn.axhline(0.0, color="0.6", lw=0.5)
