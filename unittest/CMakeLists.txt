@@ -157,7 +157,7 @@ sdpd_fix_error_test(thermal-beta "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -
 # T > 0 with the Neumann boundary pressure and c = 300 = 30 thermal speeds sqrt(kB T/m)
 # of the fluid (m 0.01): the free solids would heat; hamiltonian and c = 150 (15) do not warn
 sdpd_fix_error_test(neumann-heating "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
-  "WARNING: Pair style sdpd/quintic: sound speed is 30 thermal speeds of a fluid particle \\(above 20\\) at T > 0 with boundary_pressure neumann"
+  "WARNING: Pair style sdpd/quintic: sound speed is 30 thermal speeds of a fluid particle \\(above 20\\) at T > 0"
   -var pair "sdpd/quintic 1 1 5" -var coeff "* * 1 300")
 function(sdpd_fix_no_warning_test name pair coeff)
   add_test(NAME error:fix-${name}

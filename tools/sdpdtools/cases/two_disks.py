@@ -464,8 +464,8 @@ def deep_start_study(work, finished=None, committed=False):
     ax.set_ylim(-1.5, 2.3)
     ax.set_xlabel("x_rel / a (flow direction)")
     ax.set_ylabel("y_rel / a")
-    ax.set_title(f"M1 closed start {DEEP_START} a, dx {DX:g} unless labelled: trajectory against Stokes in each channel",
-                 fontsize=9)
+    ax.set_title(f"M1 closed start {DEEP_START} a, dx {DX:g} unless labelled: "
+                 "trajectory against Stokes in each channel", fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
     turn.axhline(0.0, color="0.6", lw=0.5)
     turn.set_xlabel("strain")
