@@ -163,12 +163,13 @@ function(sdpd_fix_no_warning_test name pair coeff)
   add_test(NAME error:fix-${name}
            COMMAND lmp -log none -echo none -in ${INPUTS}/in.walls-base
                    -var fixargs "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
-                   -var pair "${pair}" -var coeff "${coeff}")
+                   -var pair "${pair}" -var coeff "${coeff}" ${ARGN})
   set_tests_properties(error:fix-${name} PROPERTIES
     PASS_REGULAR_EXPRESSION "Loop time" FAIL_REGULAR_EXPRESSION "thermal speeds|ERROR")
 endfunction()
 sdpd_fix_no_warning_test(neumann-heating-hamiltonian "sdpd/quintic 1 1 5 boundary_pressure hamiltonian" "* * 1 300")
-sdpd_fix_no_warning_test(neumann-heating-c15 "sdpd/quintic 1 1 5" "* * 1 150")
+# the walls' particles, 100 times heavier here, do not count (with them c15 would warn)
+sdpd_fix_no_warning_test(neumann-heating-c15 "sdpd/quintic 1 1 5" "* * 1 150" -var wallmass 1.0)
 
 # ---- fix rigid/noslip-boundary: momentum of fluid + disk (full-solid mass) conserved
 add_test(NAME fix:disk-momentum COMMAND lmp -log none -echo none -in ${INPUTS}/in.disk-momentum)
