@@ -159,13 +159,11 @@ sdpd_fix_error_test(thermal-beta "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -
 sdpd_fix_error_test(neumann-heating "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
   "WARNING: Pair style sdpd/quintic: sound speed is 30 thermal speeds of a fluid particle \\(above 20\\) at T > 0"
   -var pair "sdpd/quintic 1 1 5" -var coeff "* * 1 300")
+# the same run without the warning: it finishes, and the warning's text must not appear
 function(sdpd_fix_no_warning_test name pair coeff)
-  add_test(NAME error:fix-${name}
-           COMMAND lmp -log none -echo none -in ${INPUTS}/in.walls-base
-                   -var fixargs "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
-                   -var pair "${pair}" -var coeff "${coeff}" ${ARGN})
-  set_tests_properties(error:fix-${name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "Loop time" FAIL_REGULAR_EXPRESSION "thermal speeds|ERROR")
+  sdpd_fix_error_test(${name} "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1" "Loop time"
+                      -var pair "${pair}" -var coeff "${coeff}" ${ARGN})
+  set_tests_properties(error:fix-${name} PROPERTIES FAIL_REGULAR_EXPRESSION "thermal speeds|ERROR")
 endfunction()
 sdpd_fix_no_warning_test(neumann-heating-hamiltonian "sdpd/quintic 1 1 5 boundary_pressure hamiltonian" "* * 1 300")
 # the walls' particles, 100 times heavier here, do not count (with them c15 would warn)
