@@ -400,7 +400,7 @@ def boundary_pressure_study(work, finished=None):
 # and the strains
 DEEP_START = (0.0, 2.05)
 DEEP_RUNS = ((20.0, 1.0, {}), (40.0, 1.0, {}), (20.0, 0.5, {}), (20.0, 1.0, {"beta_max": 10.0}),
-             (20.0, 1.0, {"beta_max": 10.0, "sc_rc": 0.25}))
+             (20.0, 1.0, {"beta_max": 10.0, "sc_rc": 0.25}), (20.0, 1.0, {"dx": 0.1}))
 DEEP_TAGS = {"beta_max": "beta", "sc_rc": "sc", "dx": "dx"}
 DEEP_STRAINS = 8.0
 
