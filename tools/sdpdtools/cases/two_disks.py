@@ -69,7 +69,9 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   (slide2d), and fix lubricate/split corrects only the squeeze. Most of that
   is the no-slip cap: with beta_max 10 the run turns on time (+1.9 %; with
   s_c = r_c/4 +2.6 %) but stays too close (gap 0.11 a at alignment against
-  0.22 a; x_rel -5.0 / -4.4 %, path 0.114 / 0.105 a).
+  0.22 a; x_rel -5.0 / -4.4 %, path 0.114 / 0.105 a). At dx 0.1 (20-box,
+  session 36) it crosses at strain 5.32 (+6.0 %) and x_rel -1.9 %, path
+  0.043 a: the late turn of dx 0.2 converges with resolution.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
