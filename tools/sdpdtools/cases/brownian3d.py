@@ -27,7 +27,11 @@ thermal drag, 3.6 % above it with the T = 0 drag of the same settings (K_dx
 measured viscosity, 15.6 % above it with the input one. The seeds scatter more
 than their block errors say (three gave chi^2 ~ 9 on 2 degrees of freedom), so
 D's standard error is the larger of the blocks' and the scatter's: 2.9 % with
-four seeds (4.0 % with three).
+four seeds (4.0 % with three). The four seeds at 45 v_th with hamiltonian
+(session 36, the check lines): D's standard error 2.6 %, D 5.5 % above the
+Einstein value with the thermal drag (K_T 0.985 of Zick & Homsy's), 7.1 %
+above Zick & Homsy's; the excess is the same for every MSD fit window from
+1-4 to 8-24 tau (fit_window_study, results/fit_window.txt).
 The sound speed (session 23, sound_speed_study, results/sound_speed.txt): the
 held sphere's drag depends on c as it does on pb. At T = 0 it is 0.896, 0.960,
 1.001 and 1.025 of Zick & Homsy's at c = 15, 30, 45 and 60 v_th (the same step
@@ -41,7 +45,8 @@ The boundary pressure (session 28, sound_speed_study(..., bpressure
 energy-conserving boundary pressure the held sphere's drag at 15 / 30 v_th is
 0.934 / 0.968 of Zick & Homsy's at T = 0 and 0.876 / 0.944 at kB T = 1 (neumann
 0.896 / 0.960 and 0.892 / 0.930). So it does not lift the thermal drag that D
-follows (at 15 v_th it lowers it), and T2 stays with neumann. What it changes
+follows (at 15 v_th it lowers it); T2 stayed with neumann until the free
+sphere at 45 v_th came out 5.2-5.4 % hot with it (session 34). What it changes
 is how the drag drops with the noise: K_T/K_0 = 0.938 / 0.975, about the
 thermal fluid's own viscosity ratio nu_eff/nu = 0.94 / 0.95 (in.kolmogorov),
 against neumann's 0.996 / 0.969. With hamiltonian the thermal drag is the
@@ -207,13 +212,14 @@ def trajectory(path, total_mass):
     return dict(t=t, x=x, v=v, omega=omega, phi=phi, total_mass=total_mass)
 
 
-def analyse(runs, diffusion=True):
+def analyse(runs, diffusion=True, fit=FIT):
     """Block values of every run pooled: {name: (mean, standard error)} for
-    <V_x^2>, <omega_x^2> and (diffusion) D, D_r; the velocities, lags. With
-    several runs D's standard error is the larger of the blocks' and the one
-    from the scatter of the runs' own D (three seeds scattered about twice as
-    much as their block errors said); both are kept (D_se_blocks, D_se_runs)."""
-    lo, hi = FIT[0] * TAU, FIT[1] * TAU
+    <V_x^2>, <omega_x^2> and (diffusion) D, D_r (MSD slopes over the window
+    fit, in tau); the velocities, lags. With several runs D's standard error
+    is the larger of the blocks' and the one from the scatter of the runs' own
+    D (three seeds scattered about twice as much as their block errors said);
+    both are kept (D_se_blocks, D_se_runs)."""
+    lo, hi = fit[0] * TAU, fit[1] * TAU
     blocks = {"v2": [], "w2": []}
     if diffusion:
         blocks.update(D=[], Dr=[])
@@ -397,6 +403,32 @@ def report(work, v, runs, seeds, tend):
     plot_velocity_pdf(axes[2], [("V_x, V_y, V_z", res["v"].ravel() / math.sqrt(ref["v2"]))],
                       "V / sqrt(kB T (1/M - 1/M_total))")
     save_png(fig, os.path.join(out_dir, "brownian3d.png"))
+
+
+# MSD fit windows of fit_window_study, in tau (the checks use FIT)
+FIT_WINDOWS = ((1.0, 4.0), (2.0, 6.0), FIT, (6.0, 18.0), (8.0, 24.0))
+
+
+def fit_window_study(work, seeds=SEEDS):
+    """results/fit_window.txt: D of the full runs in work (made by full or
+    simulate, not run here) over other MSD fit windows, against the Einstein
+    relation with the thermal drag K_T (held_sphere_einstein, reused from
+    work): does the excess of D depend on where the MSD is fitted?"""
+    runs = [trajectory(os.path.join(run_dir(work, seed), "trajectory.dat"),
+                       cell_mass(os.path.join(run_dir(work, seed), "data.sphere"), DX, 3, SPHERE))
+            for seed in seeds]
+    D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal" + FULL_TAG), KT, THERMAL_DRAG_BLOCKS)
+    lines = [f"# {NAME}: D of {len(seeds)} runs (c = {FULL_CFAC:g} v_th, boundary_pressure {FULL_BPRESSURE}) by MSD "
+             f"fit window, against kB T/(eta K_T) = {D_T:.5g} +- {100 * D_T_se / D_T:.2g}%",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d as b; "
+             "b.fit_window_study('W/brownian3d')\" (PYTHONPATH=tools, SDPD_LMP as the runs')",
+             "# window/tau  D           s.e.(%)  D/(kB T/(eta K_T)) - 1 (%)"]
+    for fit in FIT_WINDOWS:
+        D, se = analyse(runs, fit=fit)["D"]
+        lines.append(f"{fit[0]:g}-{fit[1]:<8g} {D:<11.5g} {100 * se / D:<8.2g} {100 * (D / D_T - 1):+.2f}")
+    with open(os.path.join(results_dir(NAME), "fit_window.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines), flush=True)
 
 
 # The sound speed and the drag (session 23): c = 15 v_th (the runs') up to four
