@@ -410,13 +410,12 @@ FIT_WINDOWS = ((1.0, 4.0), (2.0, 6.0), FIT, (6.0, 18.0), (8.0, 24.0))
 
 
 def fit_window_study(work, seeds=SEEDS):
-    """results/fit_window.txt: D of the full runs in work (made by full or
-    simulate, not run here) over other MSD fit windows, against the Einstein
-    relation with the thermal drag K_T (held_sphere_einstein, reused from
-    work): does the excess of D depend on where the MSD is fitted?"""
-    runs = [trajectory(os.path.join(run_dir(work, seed), "trajectory.dat"),
-                       cell_mass(os.path.join(run_dir(work, seed), "data.sphere"), DX, 3, SPHERE))
-            for seed in seeds]
+    """results/fit_window.txt: D of the full runs in work (simulate: reused
+    when finished with the full case's settings, as full() leaves them) over
+    other MSD fit windows, against the Einstein relation with the thermal drag
+    K_T (held_sphere_einstein, reused likewise): does the excess of D depend on
+    where the MSD is fitted?"""
+    runs = [simulate(run_dir(work, seed), TEND, seed) for seed in seeds]
     D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal" + FULL_TAG), KT, THERMAL_DRAG_BLOCKS)
     lines = [f"# {NAME}: D of {len(seeds)} runs (c = {FULL_CFAC:g} v_th, boundary_pressure {FULL_BPRESSURE}) by MSD "
              f"fit window, against kB T/(eta K_T) = {D_T:.5g} +- {100 * D_T_se / D_T:.2g}%",
