@@ -19,7 +19,7 @@ dx = 0.1 the blocks of three seeds pooled):
 - translational diffusion D (slope of the time-origin averaged MSD over
   t = 4 ... 12 tau, tau = L^2/(4 pi^2 nu) the decay time of the slowest shear
   mode of the box, by which the velocity correlation has died out) against the
-  Einstein relation kB T / (eta K_dx) with the drag K_dx this model has at the
+  Einstein relation (einstein_diffusion, ~kB T / (eta K_dx)) with the drag K_dx this model has at the
   same dx (a T = 0 drag run per spacing; at dx = 0.2 also at kB T = 1), within 3
   standard errors; kB T / (eta K(C)) with Sangani & Acrivos's K(C) (the
   exact-Stokes value, C = pi/25) is printed;
@@ -78,18 +78,32 @@ def sound_speed(dx, dim=2, cfac=CFAC):
     return cfac * math.sqrt(KT / dx ** dim)
 
 
-def thermal_drag_diffusion(work, g, total_mass, settle):
-    """Einstein's D = kB T <V>/(g M_total) of the finished thermal drag run in
-    work (a fixed solid, flow driven by a body force g on the fluid), from the
-    block means of V in drag.dat, the first settle blocks dropped: (mean,
-    standard error)"""
-    D = KT * np.array(read_rows(os.path.join(work, "drag.dat")))[settle:, 1] / (g * total_mass)
-    return mean_and_error(D)
+def einstein_diffusion(momentum, force, total_mass):
+    """Einstein's D of a free solid in a periodic cell with zero total momentum,
+    from the run with the solid held fixed and the fluid driven by a body force
+    g per unit mass: D = kB T P_fluid/(F M_total), P_fluid the fluid's momentum
+    and F = g M_total. Seen from the solid, a force on it balanced by the same
+    force spread over all the mass (the perturbation that keeps the total
+    momentum zero) is that held run. With the solid's velocity U = -P_fluid/M_total
+    then, the mobility is P_fluid/(g M_total^2): kB T/(eta K) with K as drag2d
+    and drag3d define it (F over P_fluid/(rho0 L^dim)) only if M_total = rho0
+    L^dim, and the builder's quarter-spacing clearance around a solid leaves
+    M_total 1-2 % short of that."""
+    return KT * momentum / (force * total_mass)
+
+
+def thermal_drag_diffusion(work, g, total_mass, cell_volume, settle):
+    """einstein_diffusion of the finished thermal drag run in work (a fixed
+    solid, flow driven by a body force g on the fluid), from the block means of
+    V = P_fluid/(rho0 cell_volume) in drag.dat, the first settle blocks dropped:
+    (mean, standard error)"""
+    V = np.array(read_rows(os.path.join(work, "drag.dat")))[settle:, 1]
+    return mean_and_error(einstein_diffusion(V * cell_volume, g * total_mass, total_mass))
 
 
 def einstein(work, dx, thermal=False, cfac=CFAC, bpressure=BPRESSURE):
-    """kB T / (eta K_dx): D that the Einstein relation gives with the drag K_dx
-    this model has at this dx (a fixed disk in the same periodic box, flow
+    """einstein_diffusion (~kB T/(eta K_dx)): D that the Einstein relation gives
+    with the drag K_dx this model has at this dx (a fixed disk in the same periodic box, flow
     driven by a body force g on the fluid, as B1), so that D itself tests the
     thermal scheme and K_dx / K(C) the discretisation. T = 0 by default (mean
     velocity 0.01); thermal: at kB T = 1 (mean velocity 0.36, Re 0.05), 100 time
@@ -102,14 +116,15 @@ def einstein(work, dx, thermal=False, cfac=CFAC, bpressure=BPRESSURE):
     subprocess.run(["/usr/bin/python3", BUILDER, "--dim", "2", "--box", str(L), str(L), "--dx", str(dx),
                     "--rc", str(4.5 * dx), "--radius", "1", "--count", "1", "--lattice", "-o", data],
                    check=True, capture_output=True)
+    total_mass = cell_mass(data, dx, 2, math.pi)
     g = 6.0 if thermal else 0.18
     extra = dict(T=KT, tend=100.0, nblk=40) if thermal else dict(tend=1.5)
     run(drag2d.SCRIPT, work, dict(data=data, L=L, dx=dx, g=g, eta=NU, c=sound_speed(dx, cfac=cfac), beta_max=BETA_MAX,
                                   bpressure=bpressure, **extra), reuse=True)
     if thermal:                             # the first 10 time units settle the flow
-        return thermal_drag_diffusion(work, g, cell_mass(data, dx, 2, math.pi), settle=4)
+        return thermal_drag_diffusion(work, g, total_mass, L * L, settle=4)
     V, F_disk = read_rows(os.path.join(work, "drag.dat"))[-1][1:3]
-    return KT / (NU * (F_disk + g * math.pi) / (NU * V))
+    return einstein_diffusion(V * L * L, F_disk + g * math.pi, total_mass)
 
 
 def simulate(work, dx, tend, nprocs=1, seed=2468, extrapolate="rigid", cfac=CFAC, bpressure=BPRESSURE,
@@ -286,12 +301,13 @@ def full(work, v, runs=RUNS):
                            cfac=FULL_CFAC, bpressure=FULL_BPRESSURE)
     se = math.hypot(res["D_se"] / res["D"], D_T_se / D_T)
     v.check(f"{NAME} dx={dx:g}", res["D"], D_T, 300 * se, fmt=".5g",
-            what=f"D vs the Einstein relation with the drag at kB T = 1, kB T/(eta K_dx(T)) "
+            what=f"D vs the Einstein relation with the drag at kB T = 1, kB T P_fluid/(g M_total^2) "
                  f"(+- {100 * D_T_se / D_T:.2g}%), limit 3 combined standard errors")
     for dx, tend, res, ref in results:
         se = res["D_se"] / res["D"]
         v.check(f"{NAME} dx={dx:g}", res["D"], ref["D_einstein"], 300 * se, fmt=".5g",
-                what=f"D (+- {100 * se:.2g}%) vs the Einstein relation kB T/(eta K_dx), limit 3 standard errors")
+                what=f"D (+- {100 * se:.2g}%) vs the Einstein relation with the T = 0 drag K_dx, "
+                     "kB T P_fluid/(g M_total^2), limit 3 standard errors")
     for (dx1, _, r1, _), (dx2, _, r2, _) in zip(results, results[1:]):
         v.check_abs(f"{NAME} convergence", r2["D"] - r1["D"], 2 * math.hypot(r1["D_se"], r2["D_se"]),
                     what=f"D(dx={dx2:g}) - D(dx={dx1:g}), limit 2 combined standard errors")

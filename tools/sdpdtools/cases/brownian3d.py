@@ -28,10 +28,14 @@ measured viscosity, 15.6 % above it with the input one. The seeds scatter more
 than their block errors say (three gave chi^2 ~ 9 on 2 degrees of freedom), so
 D's standard error is the larger of the blocks' and the scatter's: 2.9 % with
 four seeds (4.0 % with three). The four seeds at 45 v_th with hamiltonian
-(session 36, the check lines): D's standard error 2.6 %, D 5.5 % above the
-Einstein value with the thermal drag (K_T 0.985 of Zick & Homsy's), 7.1 %
-above Zick & Homsy's; the excess is the same for every MSD fit window from
-1-4 to 8-24 tau (fit_window_study, results/fit_window.txt).
+(session 36, the check lines): D's standard error 2.6 %, D 3.25 % above the
+Einstein value with the thermal drag (K_T 0.985 of Zick & Homsy's; 1.2 s.e.),
+7.1 % above Zick & Homsy's, of which 3.7 points are the model's own Einstein
+value (its drag and its cell mass, see the end); the excess over the Einstein
+value is +1.8 to +3.7 % for every MSD fit window from 1-4 to 8-24 tau
+(fit_window_study, results/fit_window.txt). Until session 36 the Einstein
+references were 2.2 % low (they took M_total = rho0 L^3) and the excess read
+5.5 %.
 The sound speed (session 23, sound_speed_study, results/sound_speed.txt): the
 held sphere's drag depends on c as it does on pb. At T = 0 it is 0.896, 0.960,
 1.001 and 1.025 of Zick & Homsy's at c = 15, 30, 45 and 60 v_th (the same step
@@ -83,9 +87,16 @@ Checks, each with a standard error from block averages pooled over the runs
   between;
 - printed: D_r beside the unbounded kB T/(8 pi eta a^3).
 In a periodic box with zero total momentum the Einstein relation is
-D = kB T V/(g M_total) for the fixed-sphere drag run driven by a body force g on
-the fluid, V the mean velocity over the whole cell; that is kB T/(eta K) with K
-as drag3d and Zick & Homsy define it (F = g M_total).
+D = kB T P_fluid/(g M_total^2) for the fixed-sphere drag run driven by a body
+force g per unit mass of fluid, P_fluid the fluid's momentum
+(brownian.einstein_diffusion). With K = F/(eta V) as drag3d defines it (F = g
+M_total, V = P_fluid/(rho0 L^3)) that is kB T rho0 L^3/(eta K M_total), Zick &
+Homsy's kB T/(eta K) only when M_total = rho0 L^3. Here M_total = 26.42
+against 27: the builder keeps the fluid a quarter spacing off the surface, and
+the fluid is at rho0 everywhere else (summation density 0.997-0.998 from r = a
+out, session 37), so the cell lacks a thin layer of fluid at the sphere. With
+the model's drag equal to Zick & Homsy's, D would still come out 2.2 % above
+theirs.
 """
 import math
 import os
@@ -262,10 +273,11 @@ THERMAL_DRAG_BLOCKS, EINSTEIN_BLOCKS = 14, 8
 
 
 def held_sphere_einstein(work, T, blocks, c=None, dtfactor=FULL_DT_FACTOR, bpressure=FULL_BPRESSURE):
-    """kB T/(eta K) and its standard error, K the drag of the sphere held fixed
-    in the cell with the Brownian runs' pair settings, cap and time step
-    (in.drag3d, flow driven by a body force g on the fluid; K = g M_total/<V>
-    exactly, as the mean force balances g M_fluid), at temperature T: kB T = 1
+    """(D, its standard error, K): D = einstein_diffusion of the sphere held
+    fixed in the cell with the Brownian runs' pair settings, cap and time step
+    (in.drag3d, flow driven by a body force g on the fluid), K its drag as
+    drag3d defines it, F/(eta V) with F = g M_total (the mean force balances g
+    M_fluid) and V = P_fluid/(rho0 L^3), so D = kB T L^3/(eta K M_total); at temperature T: kB T = 1
     (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
     same model without noise; ~13 min for 8), blocks time units, reused when
     finished. c, dtfactor and bpressure (the pair's boundary_pressure;
@@ -278,7 +290,8 @@ def held_sphere_einstein(work, T, blocks, c=None, dtfactor=FULL_DT_FACTOR, bpres
     run(drag3d.SCRIPT, work, dict(data=data, L=L, dx=DX, g=g, eta=NU, c=c or sound_speed(DX, dim=3, cfac=FULL_CFAC),
                                   T=T, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=dtfactor, bpressure=bpressure,
                                   tend=float(blocks), nblk=blocks), reuse=True)
-    return thermal_drag_diffusion(work, g, total_mass, HELD_SETTLE)
+    D, se = thermal_drag_diffusion(work, g, total_mass, L ** 3, HELD_SETTLE)
+    return D, se, KT * L ** 3 / (NU * D * total_mass)
 
 
 KOLMOGOROV = os.path.join(TOP, "examples", "validation", NAME, "in.kolmogorov")
@@ -345,8 +358,8 @@ def report(work, v, runs, seeds, tend):
     import matplotlib.pyplot as plt
     res = analyse(runs)
     ref = references(res["total_mass"])
-    D_dx, D_dx_se = held_sphere_einstein(os.path.join(work, "drag-T0" + FULL_TAG), 0.0, EINSTEIN_BLOCKS)
-    D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal" + FULL_TAG), KT, THERMAL_DRAG_BLOCKS)
+    D_dx, D_dx_se, K_dx = held_sphere_einstein(os.path.join(work, "drag-T0" + FULL_TAG), 0.0, EINSTEIN_BLOCKS)
+    D_T, D_T_se, K_T = held_sphere_einstein(os.path.join(work, "drag-thermal" + FULL_TAG), KT, THERMAL_DRAG_BLOCKS)
     nu_eff, nu_se = fluid_viscosity(os.path.join(work, "viscosity" + VISCOSITY_TAG))
     D_eff = ref["D"] * NU / nu_eff
     case = (f"{NAME} ({len(seeds)} runs, {res['time']:g} time units = {res['time'] / TAU:.0f} tau, "
@@ -360,12 +373,12 @@ def report(work, v, runs, seeds, tend):
             what=f"D vs kB T/(6 pi eta_eff a lambda), eta_eff = {nu_eff:.4g} +- {100 * nu_se / nu_eff:.2g}% the "
                  f"thermal fluid's own viscosity (in.kolmogorov; input {NU:g}), combined s.e. {100 * se_eff:.2g}%")
     v.check_abs(case, D_se / D, 0.03, what="relative standard error of D (validation: below 3 %)")
-    for D_ref, D_ref_se, what in ((D_dx, D_dx_se, "this model's drag at T = 0 with the same settings, "
-                                                  "kB T/(eta K_dx)"),
-                                  (D_T, D_T_se, "the drag in the thermal fluid, kB T/(eta K_T)")):
+    for D_ref, D_ref_se, K, what in ((D_dx, D_dx_se, K_dx, "this model's drag at T = 0 with the same settings, "
+                                                           "K_dx"),
+                                     (D_T, D_T_se, K_T, "the drag in the thermal fluid, K_T")):
         v.check(case, D, D_ref, 300 * math.hypot(D_se, D_ref_se) / D, fmt=".5g",
-                what=f"D vs the Einstein relation with {what} (+- {100 * D_ref_se / D_ref:.2g}%), K/K_ZH = "
-                     f"{KT / (NU * D_ref) / drag3d.reference(C):.4f} (a/dx = {1 / DX:.2f}), "
+                what=f"D vs the Einstein relation with {what}, kB T P_fluid/(g M_total^2) (+- "
+                     f"{100 * D_ref_se / D_ref:.2g}%), K/K_ZH = {K / drag3d.reference(C):.4f} (a/dx = {1 / DX:.2f}), "
                      "limit 3 combined standard errors")
     print(f"{case}: D per run " + ", ".join(f"{seed}: {d:.5g}" for seed, d in zip(seeds, res["D_runs"])) +
           f"; standard error of D from the blocks {100 * res['D_se_blocks'] / D:.2g}%, from the runs' scatter "
@@ -416,12 +429,13 @@ def fit_window_study(work, seeds=SEEDS):
     K_T (held_sphere_einstein, reused likewise): does the excess of D depend on
     where the MSD is fitted?"""
     runs = [simulate(run_dir(work, seed), TEND, seed) for seed in seeds]
-    D_T, D_T_se = held_sphere_einstein(os.path.join(work, "drag-thermal" + FULL_TAG), KT, THERMAL_DRAG_BLOCKS)
+    D_T, D_T_se, _ = held_sphere_einstein(os.path.join(work, "drag-thermal" + FULL_TAG), KT, THERMAL_DRAG_BLOCKS)
     lines = [f"# {NAME}: D of {len(seeds)} runs (c = {FULL_CFAC:g} v_th, boundary_pressure {FULL_BPRESSURE}) by MSD "
-             f"fit window, against kB T/(eta K_T) = {D_T:.5g} +- {100 * D_T_se / D_T:.2g}%",
+             f"fit window, against the Einstein relation with K_T, kB T P_fluid/(g M_total^2) = {D_T:.5g} +- "
+             f"{100 * D_T_se / D_T:.2g}%",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import brownian3d as b; "
              "b.fit_window_study('W/brownian3d')\" (PYTHONPATH=tools, SDPD_LMP as the runs')",
-             "# window/tau  D           s.e.(%)  D/(kB T/(eta K_T)) - 1 (%)"]
+             "# window/tau  D           s.e.(%)  D/D_T - 1 (%)"]
     for fit in FIT_WINDOWS:
         D, se = analyse(runs, fit=fit)["D"]
         lines.append(f"{fit[0]:g}-{fit[1]:<8g} {D:<11.5g} {100 * se / D:<8.2g} {100 * (D / D_T - 1):+.2f}")
@@ -466,8 +480,7 @@ def sound_speed_study(work, factors=SOUND_FACTORS, temperatures=(0.0, KT), bpres
                 continue
             blocks = THERMAL_DRAG_BLOCKS if T > 0 else EINSTEIN_BLOCKS
             wd = os.path.join(work, f"c{factor:g}_T{T:g}" + ("" if bpressure == "neumann" else f"_{bpressure}"))
-            D, se = held_sphere_einstein(wd, T, blocks, c=c, dtfactor=dtfactor, bpressure=bpressure)
-            K = KT / (NU * D)
+            D, se, K = held_sphere_einstein(wd, T, blocks, c=c, dtfactor=dtfactor, bpressure=bpressure)
             drags[(factor, T)] = (K, K * se / D)
             lines.append(f"{15 * factor:<7g} {c:<7.1f} {dtfactor * limit:<9.4g} {T:<5g} {K:<7.2f} {K * se / D:<6.2f} "
                          f"{K / K_ZH:.3f}")

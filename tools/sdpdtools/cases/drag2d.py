@@ -4,7 +4,8 @@
 The flow is driven by a body force g on the fluid only. Sangani & Acrivos drive it
 by a mean pressure gradient G, which also pushes on the solid (G pi a^2): the
 same flow, with drag G L^2 per cell. So the drag compared here is
-F = F_disk + g rho0 pi a^2 (= g rho0 L^2 at steady state), V the mean velocity
+F = F_disk + g rho0 pi a^2 (= g M_total at steady state, less than g rho0 L^2 by the
+builder's quarter-spacing clearance around the disk), V the mean velocity
 over the whole cell. (Comparing F_disk alone gives K (1 - C), e.g. 71 instead of
 102 at C = 0.3.) The no-slip extrapolation (beta_max 10) is checked; frozen
 boundary particles (beta_max 1: the boundary particles keep the body velocity)

@@ -16,9 +16,11 @@ the gap; the series alone would say 6.1 % / 10 %).
 
 As in drag2d, the flow is driven by a body force g on the fluid only; the series
 is for a mean pressure gradient, which also pushes on the solid, so the drag
-compared is F = F_sphere + g rho0 4/3 pi a^3 (= g rho0 L^3 at steady state), V
-the mean velocity over the whole cell. No-slip extrapolation with beta_max 10,
-background pressure 5 (see BACKGROUND_PRESSURE), the fluid relaxed from a
+compared is F = F_sphere + g rho0 4/3 pi a^3 (= g M_total at steady state, the
+fluid particles' mass and the full sphere's: 0.7-1.8 % less than g rho0 L^3 at
+these points, as the builder keeps the fluid a quarter spacing off the
+surface), V the mean velocity over the whole cell. No-slip extrapolation with
+beta_max 10, background pressure 5 (see BACKGROUND_PRESSURE), the fluid relaxed from a
 shaken bcc lattice before the flow starts (see FLUID).
 
 Resolution (reduced for this machine, where a 3D step costs ~2-3.6 us per
