@@ -139,4 +139,26 @@ assert abs(len(f) / (2 * 16 ** 3) - (1 - 4 / 3 * np.pi * (1 + 0.25 * 0.16866136)
 PY
 expect_error "does not divide the box" --dim 3 --box 3.4 3.4 3.4 --dx 0.2 --rc 0.8 --count 1 --fluid bcc
 expect_error "for 3D boxes without walls" --dim 2 --box 8 8 --dx 0.1 --rc 0.45 --count 1 --fluid bcc
+expect_error "clearance must be >= 0" --dim 3 --box 3.4 3.4 3.4 --dx 0.2 --rc 0.8 --count 1 --clearance -0.1
+# --clearance 0: the fluid fills the cell up to the surface, so fluid and full sphere hold rho0 L^3 (the
+# default quarter spacing leaves a shell of sites out: 2.2 % of the mass in T2's cell)
+for c in 0 0.25; do
+  "$b" --dim 3 --box 3 3 3 --dx 0.19842513149602495 --rc 0.7937 --count 1 --lattice --fluid bcc \
+    --clearance $c -o data.clear$c > /dev/null
+done
+/usr/bin/python3 - data.clear0 data.clear0.25 <<'PY' || { echo "FAIL: clearance"; exit 1; }
+import sys
+import numpy as np
+L, dx = 3.0, 0.19842513149602495
+for path, clearance, deficit in ((sys.argv[1], 0.0, 0.0), (sys.argv[2], 0.25, 0.0214)):
+    rows = [l.split() for l in open(path)]
+    start = next(k for k, w in enumerate(rows) if w and w[0] == "Atoms") + 2
+    f = np.array([[float(v) for v in w[3:6]] for w in rows[start:] if len(w) == 9 and w[2] == "1"])
+    r = np.linalg.norm(f - L / 2, axis=1)
+    assert r.min() >= 1 + clearance * dx - 1e-9, (path, r.min())
+    # the shell between a and a + clearance dx holds lattice sites of mass rho0 dx^3 each
+    mass = len(f) * dx ** 3 + 4 / 3 * np.pi
+    print(f"clearance {clearance}: 1 - M_total/(rho0 L^3) = {1 - mass / L ** 3:.4f}")
+    assert abs(1 - mass / L ** 3 - deficit) < 0.004, (path, mass)
+PY
 echo "build_suspension: OK"

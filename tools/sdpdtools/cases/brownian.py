@@ -80,15 +80,15 @@ def sound_speed(dx, dim=2, cfac=CFAC):
 
 def einstein_diffusion(momentum, force, total_mass):
     """Einstein's D of a free solid in a periodic cell with zero total momentum,
-    from the run with the solid held fixed and the fluid driven by a body force
-    g per unit mass: D = kB T P_fluid/(F M_total), P_fluid the fluid's momentum
-    and F = g M_total. Seen from the solid, a force on it balanced by the same
-    force spread over all the mass (the perturbation that keeps the total
-    momentum zero) is that held run. With the solid's velocity U = -P_fluid/M_total
-    then, the mobility is P_fluid/(g M_total^2): kB T/(eta K) with K as drag2d
-    and drag3d define it (F over P_fluid/(rho0 L^dim)) only if M_total = rho0
-    L^dim, and the builder's quarter-spacing clearance around a solid leaves
-    M_total 1-2 % short of that."""
+    from a run with the solid held fixed and the fluid driven by a body force g
+    per unit mass (total force F = g M_total): D = kB T P_fluid/(F M_total),
+    P_fluid the fluid's steady momentum. The force conjugate to the solid's
+    position relative to the centre of mass is f on the solid and -f m/M_total
+    on every mass m; seen from the solid that is the held run with g =
+    -f/M_total, and the solid moves at -P_fluid/M_total. This is kB T/(eta K),
+    K as drag2d and drag3d define it (F over V = P_fluid/(rho0 L^dim)), only
+    when M_total = rho0 L^dim; the builder's clearance around a solid makes
+    M_total smaller."""
     return KT * momentum / (force * total_mass)
 
 
