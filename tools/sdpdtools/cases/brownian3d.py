@@ -94,12 +94,13 @@ M_total, V = P_fluid/(rho0 L^3)) that is kB T rho0 L^3/(eta K M_total), Zick &
 Homsy's kB T/(eta K) only when M_total = rho0 L^3. Here M_total = 26.42
 against 27: the builder keeps the fluid a quarter spacing off the surface, and
 the fluid is at rho0 everywhere else (summation density 0.997-0.998 from r = a
-out, session 37), so the cell lacks a thin layer of fluid at the sphere. If
-the flow is Zick & Homsy's (that layer lies in the no-slip zone, where the
-fluid moves with the sphere, and a body force on it would go straight to the
-sphere), drag3d's K is their K times M_total/(rho0 L^3) and D =
-(rho0 L^3/M_total)^2 kB T/(6 pi eta a lambda), 4.4 % above their value; the
-report prints D against that (information: +2.55 % for the four seeds).
+out, session 37), so the cell lacks a thin layer of fluid at the sphere.
+Filling it (build_suspension --clearance 0, M_total 0.2 % short) does not
+bring D to Zick & Homsy's: it lowers the held sphere's T = 0 drag from 0.983
+to 0.942 of theirs (the fluid particles nearest the surface get the capped
+extrapolation, beta_max 3), so the Einstein value rises from 4.0 % to 6.4 %
+above theirs (session 37, /work/runs/clear0, not committed). At a/dx 5 the
+drag and the cell's mass both hang on the particles at the surface.
 """
 import math
 import os
@@ -386,10 +387,6 @@ def report(work, v, runs, seeds, tend):
     print(f"{case}: D per run " + ", ".join(f"{seed}: {d:.5g}" for seed, d in zip(seeds, res["D_runs"])) +
           f"; standard error of D from the blocks {100 * res['D_se_blocks'] / D:.2g}%, from the runs' scatter "
           f"{100 * res['D_se_runs'] / D:.2g}% (the checks use the larger) (information)", flush=True)
-    mass_factor = L ** 3 / res["total_mass"]
-    print(f"{case}: D against Zick & Homsy's value for this cell's mass, kB T (rho0 L^3/M_total)^2/(6 pi eta a "
-          f"lambda), rho0 L^3/M_total = {mass_factor:.4f} (their flow, the missing mass a layer at the surface): "
-          f"{100 * (D / (ref['D'] * mass_factor ** 2) - 1):+.2f}% (information)", flush=True)
     Dr, Dr_se = res["Dr"]
     print(f"{case}: kurtosis of V {res['kurt']:.3f} (Gaussian 3); D_r {Dr:.5g} +- {Dr_se:.2g}, unbounded "
           f"kB T/(8 pi eta a^3) {ref['Dr_free']:.5g} (information)", flush=True)
