@@ -96,10 +96,11 @@ against 27: the builder keeps the fluid a quarter spacing off the surface, and
 the fluid is at rho0 everywhere else (summation density 0.997-0.998 from r = a
 out, session 37), so the cell lacks a thin layer of fluid at the sphere.
 Filling it (build_suspension --clearance 0, M_total 0.2 % short) does not
-bring D to Zick & Homsy's: it lowers the held sphere's T = 0 drag from 0.983
-to 0.942 of theirs (the fluid particles nearest the surface get the capped
-extrapolation, beta_max 3), so the Einstein value rises from 4.0 % to 6.4 %
-above theirs (session 37, /work/runs/clear0, not committed). At a/dx 5 the
+bring D to Zick & Homsy's: it lowers the held sphere's drag from 0.983 to
+0.942 of theirs at T = 0 and from 0.985 to 0.922 at kB T = 1 (likely the fluid
+particles nearest the surface, whose extrapolation hits the cap beta_max 3),
+so the Einstein value rises from 4.0 % to 6.4 % (T = 0) and from 3.7 % to
+8.7 % (kB T = 1) above theirs (session 37, /work/runs/clear0, not committed). At a/dx 5 the
 drag and the cell's mass both hang on the particles at the surface.
 """
 import math
