@@ -100,8 +100,9 @@ bring D to Zick & Homsy's: it lowers the held sphere's drag from 0.983 to
 0.942 of theirs at T = 0 and from 0.985 to 0.922 at kB T = 1 (likely the fluid
 particles nearest the surface, whose extrapolation hits the cap beta_max 3),
 so the Einstein value rises from 4.0 % to 6.4 % (T = 0) and from 3.7 % to
-8.7 % (kB T = 1) above theirs (session 37, /work/runs/clear0, not committed). At a/dx 5 the
-drag and the cell's mass both hang on the particles at the surface.
+8.7 % (kB T = 1) above theirs (session 37, /work/runs/clear0, not
+committed). At a/dx 5 the drag and the cell's mass both hang on the
+particles at the surface.
 """
 import math
 import os
@@ -282,8 +283,8 @@ def held_sphere_einstein(work, T, blocks, c=None, dtfactor=FULL_DT_FACTOR, bpres
     fixed in the cell with the Brownian runs' pair settings, cap and time step
     (in.drag3d, flow driven by a body force g on the fluid), K its drag as
     drag3d defines it, F/(eta V) with F = g M_total (the mean force balances g
-    M_fluid) and V = P_fluid/(rho0 L^3), so D = kB T L^3/(eta K M_total); at temperature T: kB T = 1
-    (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
+    M_fluid) and V = P_fluid/(rho0 L^3), so D = kB T L^3/(eta K M_total); at
+    temperature T: kB T = 1 (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
     same model without noise; ~13 min for 8), blocks time units, reused when
     finished. c, dtfactor and bpressure (the pair's boundary_pressure;
     default: the full runs' FULL_CFAC v_th, time step and FULL_BPRESSURE) are
