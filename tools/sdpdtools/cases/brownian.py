@@ -244,8 +244,10 @@ def check_run(v, label, res, ref):
     v.check(f"{NAME} {label}", res["w2"], ref["w2"], 3.0, fmt=".5g",
             what=f"<omega^2> (+- {100 * res['w2_se'] / res['w2']:.2g}%), equipartition with the full disk inertia")
     print(f"{NAME} {label}: kurtosis of V {res['kurt']:.3f} (Gaussian 3)", flush=True)
-    print(f"{NAME} {label}: D {res['D']:.5g} +- {res['D_se']:.2g}; Einstein kB T/(eta K_dx) {ref['D_einstein']:.5g} "
-          f"(K_dx/K(C) = {ref['D'] / ref['D_einstein']:.4f}); kB T/(eta K(C)) {ref['D']:.5g}; D_r {res['Dr']:.5g} +- "
+    # the drag from its Einstein D (einstein_diffusion): K_dx = kB T L^2/(eta D M_total)
+    drag_ratio = ref["D"] / ref["D_einstein"] * L * L / res["total_mass"]
+    print(f"{NAME} {label}: D {res['D']:.5g} +- {res['D_se']:.2g}; Einstein D with K_dx {ref['D_einstein']:.5g} "
+          f"(K_dx/K(C) = {drag_ratio:.4f}); kB T/(eta K(C)) {ref['D']:.5g}; D_r {res['Dr']:.5g} +- "
           f"{res['Dr_se']:.2g}, unbounded kB T/(4 pi eta a^2) {ref['Dr_free']:.5g} (information)", flush=True)
 
 
