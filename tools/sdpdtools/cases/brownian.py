@@ -326,7 +326,7 @@ def full(work, v, runs=RUNS):
         axes[1].plot(res["lags"], res["msd_r"] / 2, label=f"dx = {dx:g}")
     tau = L * L / (4 * math.pi ** 2 * NU)
     lags = results[-1][2]["lags"]
-    axes[0].plot(lags, results[0][3]["D_einstein"] * lags, "k:", label=f"kB T t / (eta K_dx), dx = {runs[0][0]:g}")
+    axes[0].plot(lags, results[0][3]["D_einstein"] * lags, "k:", label=f"D_Einstein t with K_dx, dx = {runs[0][0]:g}")
     axes[0].plot(lags, results[0][3]["D"] * lags, "k--", label="kB T t / (eta K(C))")
     axes[1].plot(lags, results[0][3]["Dr_free"] * lags, "k:", label="kB T t / (4 pi eta a^2), unbounded")
     for ax in axes[:2]:

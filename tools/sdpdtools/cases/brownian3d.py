@@ -411,8 +411,8 @@ def report(work, v, runs, seeds, tend):
         axes[1].plot(lags / TAU, mr / 6, label=f"seed {seed}")
     axes[0].plot(lags / TAU, ref["D"] * lags, "k--", label="kB T t/(6 pi eta a lambda), Zick & Homsy")
     axes[0].plot(lags / TAU, D_eff * lags, "r--", label="the same with eta_eff of the thermal fluid")
-    axes[0].plot(lags / TAU, D_dx * lags, "k:", label="kB T t/(eta K_dx), K_dx at T = 0")
-    axes[0].plot(lags / TAU, D_T * lags, "k-.", label="kB T t/(eta K_T), K_T in the thermal fluid")
+    axes[0].plot(lags / TAU, D_dx * lags, "k:", label="D_Einstein t with K_dx at T = 0")
+    axes[0].plot(lags / TAU, D_T * lags, "k-.", label="D_Einstein t with K_T in the thermal fluid")
     axes[1].plot(lags / TAU, ref["Dr_free"] * lags, "k:", label="kB T t/(8 pi eta a^3), unbounded")
     for ax, ylabel in zip(axes[:2], ("MSD / 6", "rotation-vector MSD / 6")):
         ax.axvspan(FIT[0], FIT[1], color="0.9")
