@@ -19,8 +19,9 @@ dx = 0.1 the blocks of three seeds pooled):
 - translational diffusion D (slope of the time-origin averaged MSD over
   t = 4 ... 12 tau, tau = L^2/(4 pi^2 nu) the decay time of the slowest shear
   mode of the box, by which the velocity correlation has died out) against the
-  Einstein relation (einstein_diffusion, ~kB T / (eta K_dx)) with the drag K_dx this model has at the
-  same dx (a T = 0 drag run per spacing; at dx = 0.2 also at kB T = 1), within 3
+  Einstein relation (einstein_diffusion, ~kB T / (eta K_dx)) with the drag
+  K_dx this model has at the same dx (a T = 0 drag run per spacing; at
+  dx = 0.2 also at kB T = 1), within 3
   standard errors; kB T / (eta K(C)) with Sangani & Acrivos's K(C) (the
   exact-Stokes value, C = pi/25) is printed;
 - convergence with resolution: D at successive dx equal within 2 combined
@@ -92,6 +93,13 @@ def einstein_diffusion(momentum, force, total_mass):
     return KT * momentum / (force * total_mass)
 
 
+def einstein_drag(D, cell_volume, total_mass, eta):
+    """The held solid's drag K = F/(eta V), as drag2d and drag3d define it
+    (V = P_fluid/(rho0 cell_volume)), from its einstein_diffusion D: the
+    inverse, kB T cell_volume/(eta D M_total)"""
+    return KT * cell_volume / (eta * D * total_mass)
+
+
 def thermal_drag_diffusion(work, g, total_mass, cell_volume, settle):
     """einstein_diffusion of the finished thermal drag run in work (a fixed
     solid, flow driven by a body force g on the fluid), from the block means of
@@ -102,9 +110,10 @@ def thermal_drag_diffusion(work, g, total_mass, cell_volume, settle):
 
 
 def einstein(work, dx, thermal=False, cfac=CFAC, bpressure=BPRESSURE):
-    """einstein_diffusion (~kB T/(eta K_dx)): D that the Einstein relation gives
-    with the drag K_dx this model has at this dx (a fixed disk in the same periodic box, flow
-    driven by a body force g on the fluid, as B1), so that D itself tests the
+    """einstein_diffusion (~kB T/(eta K_dx)): D that the Einstein relation
+    gives with the drag K_dx this model has at this dx (a fixed disk in the
+    same periodic box, flow driven by a body force g on the fluid, as B1), so
+    that D itself tests the
     thermal scheme and K_dx / K(C) the discretisation. T = 0 by default (mean
     velocity 0.01); thermal: at kB T = 1 (mean velocity 0.36, Re 0.05), 100 time
     units in 40 blocks, K from the exact mean drag g (M_fluid + M_disk) and the
@@ -244,8 +253,7 @@ def check_run(v, label, res, ref):
     v.check(f"{NAME} {label}", res["w2"], ref["w2"], 3.0, fmt=".5g",
             what=f"<omega^2> (+- {100 * res['w2_se'] / res['w2']:.2g}%), equipartition with the full disk inertia")
     print(f"{NAME} {label}: kurtosis of V {res['kurt']:.3f} (Gaussian 3)", flush=True)
-    # the drag from its Einstein D (einstein_diffusion): K_dx = kB T L^2/(eta D M_total)
-    drag_ratio = ref["D"] / ref["D_einstein"] * L * L / res["total_mass"]
+    drag_ratio = einstein_drag(ref["D_einstein"], L * L, res["total_mass"], NU) / array_drag(math.pi / (L * L))
     print(f"{NAME} {label}: D {res['D']:.5g} +- {res['D_se']:.2g}; Einstein D with K_dx {ref['D_einstein']:.5g} "
           f"(K_dx/K(C) = {drag_ratio:.4f}); kB T/(eta K(C)) {ref['D']:.5g}; D_r {res['Dr']:.5g} +- "
           f"{res['Dr_se']:.2g}, unbounded kB T/(4 pi eta a^2) {ref['Dr_free']:.5g} (information)", flush=True)

@@ -100,7 +100,7 @@ bring D to Zick & Homsy's: it lowers the held sphere's drag from 0.983 to
 0.942 of theirs at T = 0 and from 0.985 to 0.922 at kB T = 1 (likely the fluid
 particles nearest the surface, whose extrapolation hits the cap beta_max 3),
 so the Einstein value rises from 4.0 % to 6.4 % (T = 0) and from 3.7 % to
-8.7 % (kB T = 1) above theirs (session 37, /work/runs/clear0, not
+8.7 % (kB T = 1) above theirs (session 37; those runs are not
 committed). At a/dx 5 the drag and the cell's mass both hang on the
 particles at the surface.
 """
@@ -114,8 +114,8 @@ from ..lammps import TOP, cell_mass, data_atoms, run, read_rows
 from ..report import results_dir, save_png
 from . import drag3d
 from ..shear import block_means, mean_and_error
-from .brownian import (BLOCKS, CFAC, FIT, SCRIPT, block_slopes, plot_velocity_pdf, pool, sound_speed,
-                       thermal_drag_diffusion)
+from .brownian import (BLOCKS, CFAC, FIT, SCRIPT, block_slopes, einstein_drag, plot_velocity_pdf, pool,
+                       sound_speed, thermal_drag_diffusion)
 
 NAME = "brownian3d"
 SUMMARY = "T2: Brownian sphere: Maxwell-Boltzmann with the full mass and inertia, D vs Zick & Homsy's drag"
@@ -283,9 +283,10 @@ def held_sphere_einstein(work, T, blocks, c=None, dtfactor=FULL_DT_FACTOR, bpres
     fixed in the cell with the Brownian runs' pair settings, cap and time step
     (in.drag3d, flow driven by a body force g on the fluid), K its drag as
     drag3d defines it, F/(eta V) with F = g M_total (the mean force balances g
-    M_fluid) and V = P_fluid/(rho0 L^3), so D = kB T L^3/(eta K M_total); at
-    temperature T: kB T = 1 (K_T, the thermal fluid; ~30 min on one core for 14 blocks) or 0 (K_dx, the
-    same model without noise; ~13 min for 8), blocks time units, reused when
+    M_fluid) and V = P_fluid/(rho0 L^3) (brownian.einstein_drag); at
+    temperature T: kB T = 1 (K_T, the thermal fluid; ~30 min on one core for
+    14 blocks) or 0 (K_dx, the same model without noise; ~13 min for 8),
+    blocks time units, reused when
     finished. c, dtfactor and bpressure (the pair's boundary_pressure;
     default: the full runs' FULL_CFAC v_th, time step and FULL_BPRESSURE) are
     for sound_speed_study."""
@@ -297,7 +298,7 @@ def held_sphere_einstein(work, T, blocks, c=None, dtfactor=FULL_DT_FACTOR, bpres
                                   T=T, seed=SEEDS[0], beta_max=BETA_MAX, dtfactor=dtfactor, bpressure=bpressure,
                                   tend=float(blocks), nblk=blocks), reuse=True)
     D, se = thermal_drag_diffusion(work, g, total_mass, L ** 3, HELD_SETTLE)
-    return D, se, KT * L ** 3 / (NU * D * total_mass)
+    return D, se, einstein_drag(D, L ** 3, total_mass, NU)
 
 
 KOLMOGOROV = os.path.join(TOP, "examples", "validation", NAME, "in.kolmogorov")
