@@ -223,6 +223,16 @@ sdpd_lub_test(overlap "solids" "ERROR: Fix lubricate/split: solids 1 and 2 overl
 sdpd_lub_test(max-sweeps "solids sweeps 2 2 tol 1e-9"
   "WARNING: Fix lubricate/split: 2 sweeps did not reach tol 1e-09 at step 1" -var vapproach 1.0)
 
+add_test(NAME error:lub-tangential-3d COMMAND lmp -log none -echo none -in ${INPUTS}/in.lub-3d-tangential)
+set_tests_properties(error:lub-tangential-3d PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: Fix lubricate/split: tangential yes is for 2D disks")
+
+# ---- fix lubricate/split tangential yes: the 2D sliding and pumping corrections, momentum
+add_test(NAME fix:lub-tangential
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tangential.sh ${SDPD_DIR} $<TARGET_FILE:lmp>
+                 ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/lub-tangential)
+set_tests_properties(fix:lub-tangential PROPERTIES PASS_REGULAR_EXPRESSION "tangential: .* \\(PASS\\)")
+
 # ---- fix lubricate/split: restart continues exactly (adaptive sweep state included)
 add_test(NAME fix:lub-restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:lmp> ${INPUTS}

@@ -144,22 +144,25 @@ TEST(Lubrication, Repulsion)
 TEST(Lubrication, ImplicitSqueezeUpdate)
 {
   const double e[3] = {0.6, 0.8, 0.0};
-  double va[3] = {1.0, -2.0, 0.5}, vb[3] = {-0.3, 0.7, 0.1};
+  double va[4] = {1.0, -2.0, 0.5, 0.3}, vb[4] = {-0.3, 0.7, 0.1, -0.2};
   const double ma = 2.0, mb = 5.0, k = 37.0;
-  const double ima[3] = {1 / ma, 1 / ma, 1 / ma}, imb[3] = {1 / mb, 1 / mb, 1 / mb};
+  const double ima[4] = {1 / ma, 1 / ma, 1 / ma, 1 / ma}, imb[4] = {1 / mb, 1 / mb, 1 / mb, 1 / mb};
+  const SDPD::PairMode squeeze = SDPD::squeeze_mode(0, 1, e);
   const double p0[3] = {ma * va[0] + mb * vb[0], ma * va[1] + mb * vb[1], ma * va[2] + mb * vb[2]};
   const double u0 = (va[0] - vb[0]) * e[0] + (va[1] - vb[1]) * e[1];
   const double t0 = (va[0] - vb[0]) * e[1] - (va[1] - vb[1]) * e[0];
-  SDPD::implicit_squeeze(k, 0.0, e, va, ima, vb, imb);
+  SDPD::implicit_mode(squeeze, k, 0.0, va, ima, vb, imb);
   const double mu = ma * mb / (ma + mb);
   EXPECT_NEAR((va[0] - vb[0]) * e[0] + (va[1] - vb[1]) * e[1], u0 / (1.0 + k / mu), 1e-14);
   EXPECT_NEAR((va[0] - vb[0]) * e[1] - (va[1] - vb[1]) * e[0], t0, 1e-14);
   for (int d = 0; d < 3; d++) EXPECT_NEAR(ma * va[d] + mb * vb[d], p0[d], 1e-14);
+  EXPECT_DOUBLE_EQ(va[3], 0.3);    // the squeeze leaves the spin alone
+  EXPECT_DOUBLE_EQ(vb[3], -0.2);
 
   // against a wall (inverse mass 0): the wall keeps its velocity
-  double vw[3] = {0.2, 0.0, 0.0};
-  const double zero[3] = {0.0, 0.0, 0.0};
-  SDPD::implicit_squeeze(k, 0.0, e, va, ima, vw, zero);
+  double vw[4] = {0.2, 0.0, 0.0, 0.0};
+  const double zero[4] = {0.0, 0.0, 0.0, 0.0};
+  SDPD::implicit_mode(squeeze, k, 0.0, va, ima, vw, zero);
   EXPECT_DOUBLE_EQ(vw[0], 0.2);
   EXPECT_DOUBLE_EQ(vw[1], 0.0);
 }
@@ -171,12 +174,13 @@ TEST(Lubrication, SubStepsConvergeToExponentialDecay)
 {
   double c = 5.0;
   const double mu = 0.5, dt = 0.1, e[3] = {1.0, 0.0, 0.0};
-  const double im[3] = {1.0, 1.0, 1.0};    // two unit masses: mu = 1/2
+  const double im[4] = {1.0, 1.0, 1.0, 1.0};    // two unit masses: mu = 1/2
+  const SDPD::PairMode squeeze = SDPD::squeeze_mode(0, 1, e);
   const double exact = std::exp(-c * dt / mu);
   double last_err = 1e300;
   for (int n : {64, 128, 256, 512}) {
-    double va[3] = {1.0, 0, 0}, vb[3] = {0, 0, 0};
-    for (int k = 0; k < n; k++) SDPD::implicit_squeeze(c * dt / n, 0.0, e, va, im, vb, im);
+    double va[4] = {1.0, 0, 0, 0}, vb[4] = {0, 0, 0, 0};
+    for (int k = 0; k < n; k++) SDPD::implicit_mode(squeeze, c * dt / n, 0.0, va, im, vb, im);
     const double err = std::fabs((va[0] - vb[0]) - exact);
     EXPECT_LT(err, last_err * 0.6);
     last_err = err;
@@ -184,9 +188,9 @@ TEST(Lubrication, SubStepsConvergeToExponentialDecay)
   EXPECT_LT(last_err, 0.02 * exact);
 
   auto explicit_run = [&](int n) {
-    double va[3] = {1.0, 0, 0}, vb[3] = {0, 0, 0};
+    double va[4] = {1.0, 0, 0, 0}, vb[4] = {0, 0, 0, 0};
     for (int k = 0; k < n; k++) {
-      const double impulse = SDPD::explicit_squeeze(c * dt / n, e, va, vb);
+      const double impulse = SDPD::explicit_mode(squeeze, c * dt / n, va, vb);
       va[0] += impulse;
       vb[0] -= impulse;
     }
@@ -207,13 +211,15 @@ TEST(Lubrication, SubStepsConvergeToExponentialDecay)
 TEST(Lubrication, CoupledSubStepSolvesTheImplicitSystem)
 {
   const double k1 = 1e6, k2 = 1.0;
-  const double v0[9] = {0, 0, 0, 0, 0, 0, -1, 0, 0};    // A, B at rest, C at -1 along x
-  const double im[9] = {1, 1, 1, 1, 1, 1, 1, 1, 1};     // unit masses
-  const SDPD::CoupledPair pairs[2] = {{1, 0, {1, 0, 0}, k1, 1e-13}, {2, 1, {1, 0, 0}, k2, 1e-13}};
+  const double v0[12] = {0, 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0};    // A, B at rest, C at -1 along x
+  const double im[12] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};     // unit masses
+  const double x[3] = {1, 0, 0};
+  const SDPD::CoupledPair pairs[2] = {{SDPD::squeeze_mode(1, 0, x), k1, 1e-13},
+                                      {SDPD::squeeze_mode(2, 1, x), k2, 1e-13}};
 
   // direct solution of (M + K) v = M v0 along x (Cramer's rule)
   const double m[3][3] = {{1 + k1, -k1, 0}, {-k1, 1 + k1 + k2, -k2}, {0, -k2, 1 + k2}};
-  const double rhs[3] = {v0[0], v0[3], v0[6]};
+  const double rhs[3] = {v0[0], v0[4], v0[8]};
   auto det = [](const double a[3][3]) {
     return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
         a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
@@ -226,23 +232,23 @@ TEST(Lubrication, CoupledSubStepSolvesTheImplicitSystem)
     exact[c] = det(mc) / det(m);
   }
 
-  double v[9], held[2];
-  std::copy(v0, v0 + 9, v);
+  double v[12], held[2];
+  std::copy(v0, v0 + 12, v);
   EXPECT_EQ(SDPD::solve_coupled_substep(pairs, 2, v, im, nullptr, 3, held, 1), -1);
-  EXPECT_NEAR(v[3] - v[0], -1.0 / 3.0, 1e-5);    // the stiff pair closing after one pass
+  EXPECT_NEAR(v[4] - v[0], -1.0 / 3.0, 1e-5);    // the stiff pair closing after one pass
 
-  std::copy(v0, v0 + 9, v);
+  std::copy(v0, v0 + 12, v);
   const int passes = SDPD::solve_coupled_substep(pairs, 2, v, im, nullptr, 3, held, 1000);
   EXPECT_GT(passes, 1);
   EXPECT_LT(passes, 100);
-  for (int c = 0; c < 3; c++) EXPECT_NEAR(v[3 * c], exact[c], 1e-12);
-  EXPECT_NEAR(v[3] - v[0], exact[1] - exact[0], 1e-12);
-  EXPECT_LT(std::fabs(v[3] - v[0]), 1e-6);    // quasi-static: ~ the force over k1
-  EXPECT_NEAR(v[0] + v[3] + v[6], -1.0, 1e-14);    // momentum
+  for (int c = 0; c < 3; c++) EXPECT_NEAR(v[4 * c], exact[c], 1e-12);
+  EXPECT_NEAR(v[4] - v[0], exact[1] - exact[0], 1e-12);
+  EXPECT_LT(std::fabs(v[4] - v[0]), 1e-6);    // quasi-static: ~ the force over k1
+  EXPECT_NEAR(v[0] + v[4] + v[8], -1.0, 1e-14);    // momentum
   // each pair's impulse satisfies its own implicit equation J = -k u~, to the
   // allowance times (1 + k/mu)/(1/mu)
-  EXPECT_NEAR(held[0], -k1 * (v[3] - v[0]), 1e-13 * (1 + 2 * k1) / 2);
-  EXPECT_NEAR(held[1], -k2 * (v[6] - v[3]), 1e-12);
+  EXPECT_NEAR(held[0], -k1 * (v[4] - v[0]), 1e-13 * (1 + 2 * k1) / 2);
+  EXPECT_NEAR(held[1], -k2 * (v[8] - v[4]), 1e-12);
 }
 
 // A disk pressed against a wall by a constant force F, the force given as one
@@ -253,12 +259,13 @@ TEST(Lubrication, CoupledSubStepSolvesTheImplicitSystem)
 TEST(Lubrication, SpreadKickGivesQuasiStaticApproach)
 {
   const double mass = 2.0, c = 1e4, dt = 0.01, force = -3.0;
-  const double im[6] = {1 / mass, 1 / mass, 1 / mass, 0, 0, 0};    // disk, wall (prescribed)
-  const double x = c * dt / mass;                                    // 50: a stiff pair
+  const double im[8] = {1 / mass, 1 / mass, 1 / mass, 0, 0, 0, 0, 0};    // disk, wall (prescribed)
+  const double x = c * dt / mass;                                          // 50: a stiff pair
+  const double ex[3] = {1, 0, 0};
   for (int n : {1, 2, 4, 8}) {
-    const SDPD::CoupledPair pair = {0, 1, {1, 0, 0}, c * dt / n, 0.0};
-    const double kick[6] = {force * dt / (n * mass), 0, 0, 0, 0, 0};
-    double spread[6] = {0, 0, 0, 0, 0, 0}, first[6] = {0, 0, 0, 0, 0, 0}, held;
+    const SDPD::CoupledPair pair = {SDPD::squeeze_mode(0, 1, ex), c * dt / n, 0.0};
+    const double kick[8] = {force * dt / (n * mass), 0, 0, 0, 0, 0, 0, 0};
+    double spread[8] = {0}, first[8] = {0}, held;
     for (int step = 0; step < 200; step++) {
       for (int s = 0; s < n; s++) SDPD::solve_coupled_substep(&pair, 1, spread, im, kick, 2, &held, 1);
       first[0] += force * dt / mass;
@@ -268,6 +275,129 @@ TEST(Lubrication, SpreadKickGivesQuasiStaticApproach)
     const double muted = force * dt / mass / (std::pow(1.0 + x / n, n) - 1.0);
     EXPECT_NEAR(first[0], muted, 1e-12 * std::fabs(muted)) << n << " sub-steps";
     if (n >= 2) EXPECT_LT(std::fabs(first[0]), 0.1 * std::fabs(force / c));
-    EXPECT_EQ(spread[3], 0.0);    // the wall keeps its velocity
+    EXPECT_EQ(spread[4], 0.0);    // the wall keeps its velocity
   }
+}
+
+namespace {
+// Thin-gap (Reynolds) flow of tangential motion between two circles, radii a1
+// (solid a) and a2 (solid b; a2 <= 0: a plane), at gap s with the exact gap
+// h(y), e = x from b to a, t = y, over |y| < Y = min radius/4: surface speeds
+// ua, ub along t in the frame of the gap point. The flux q makes the pressure
+// vanish at both ends; shear on each surface from the Couette and Poiseuille
+// parts, pressure along t through the surface tilt y/a (int p y dy =
+// -1/2 int p' y^2 dy by parts), torques from the shear at the contact points.
+struct GapLoads {
+  double fa, fb, ta, tb;
+};
+
+GapLoads reynolds_tangential_2d(double eta, double a1, double a2, double s, double ua, double ub)
+{
+  auto h = [&](double y) {
+    double g = s + a1 - std::sqrt(a1 * a1 - y * y);
+    if (a2 > 0.0) g += a2 - std::sqrt(a2 * a2 - y * y);
+    return g;
+  };
+  const GaussLegendre gl(40);
+  const double ymax = 0.25 * (a2 > 0.0 ? std::min(a1, a2) : a1);
+  auto integral = [&](auto f) {    // 2 int_0^Y f(y) dy, f even
+    double sum = 0.0, lo = 0.0, hi = 0.05 * std::sqrt(s * a1);
+    while (lo < ymax) {
+      hi = std::min(hi, ymax);
+      sum += gl.integrate(f, lo, hi);
+      lo = hi;
+      hi *= 1.5;
+    }
+    return 2.0 * sum;
+  };
+  const double mean = 0.5 * (ua + ub);
+  const double q = mean * integral([&](double y) { return std::pow(h(y), -2); }) /
+      integral([&](double y) { return std::pow(h(y), -3); });
+  auto dp = [&](double y) { return 12.0 * eta * (h(y) * mean - q) / std::pow(h(y), 3); };
+  const double couette = eta * (ua - ub) * integral([&](double y) { return 1.0 / h(y); });
+  const double poiseuille = 0.5 * integral([&](double y) { return h(y) * dp(y); });
+  const double tilt = 0.5 * integral([&](double y) { return dp(y) * y * y; });
+  const double shear_a = -couette - poiseuille, shear_b = couette - poiseuille;
+  GapLoads out;
+  out.fa = shear_a + tilt / a1;
+  out.fb = shear_b + (a2 > 0.0 ? tilt / a2 : 0.0);
+  out.ta = -a1 * shear_a;
+  out.tb = a2 > 0.0 ? a2 * shear_b : 0.0;
+  return out;
+}
+}    // namespace
+
+// The sliding and pumping modes with TangentialResistance's coefficients give
+// the forces and torques of the thin-gap flow near contact, for equal and
+// unequal disks and a disk at a plane wall, from arbitrary translations and spins
+TEST(Lubrication, TangentialModesFollowReynoldsTheory)
+{
+  using SDPD::TangentialResistance;
+  // the next order is O(1) against O(s^-1/2): at s = 1e-5 it is still 2 %
+  const double eta = 1.7, s = 1e-7, e[3] = {1.0, 0.0, 0.0};
+  const double va = 0.7, wa = 0.3;    // V_a . t and a1 Omega_a
+  for (const double *radii : {(const double[]){1.0, 1.0}, (const double[]){1.0, 2.5},
+                              (const double[]){0.6, 1.0}, (const double[]){1.0, -1.0}}) {
+    const double a1 = radii[0], a2 = radii[1];
+    const bool wall = a2 <= 0.0;
+    const double vb = wall ? 0.1 : -0.2, wb = wall ? 0.0 : -0.5;
+    // the gap point moves with the disk at a wall, at (a2 V_a + a1 V_b)/(a1 + a2) between disks
+    const double vg = wall ? va : (a2 * va + a1 * vb) / (a1 + a2);
+    const GapLoads ref = reynolds_tangential_2d(eta, a1, a2, s, va - wa - vg, vb + wb - vg);
+
+    const double xa[4] = {0.0, va, 0.0, wa}, xb[4] = {0.0, vb, 0.0, wb}, ones[4] = {1, 1, 1, 1};
+    double ga[4] = {0, 0, 0, 0}, gb[4] = {0, 0, 0, 0};    // generalized forces -c u j
+    const SDPD::PairMode modes[2] = {SDPD::sliding_mode(0, 1, e, wall), SDPD::pumping_mode(0, 1, e, a1, a2)};
+    const double c[2] = {TangentialResistance::sliding(eta, a1, a2, s),
+                         TangentialResistance::pumping(eta, a1, a2, s)};
+    for (int m = 0; m < 2; m++) {
+      double u, inv_mu;
+      SDPD::mode_velocity(modes[m], xa, ones, xb, ones, u, inv_mu);
+      for (int d = 0; d < 4; d++) {
+        ga[d] -= c[m] * u * modes[m].ja[d];
+        gb[d] -= c[m] * u * modes[m].jb[d];
+      }
+    }
+    const double scale = c[0] * 1.5;    // the size of the loads (speeds ~1)
+    EXPECT_NEAR(ga[1], ref.fa, 0.01 * scale) << "a1 " << a1 << " a2 " << a2;
+    EXPECT_NEAR(gb[1], ref.fb, 0.01 * scale) << "a1 " << a1 << " a2 " << a2;
+    EXPECT_NEAR(ga[3] * a1, ref.ta, 0.01 * scale * a1) << "a1 " << a1 << " a2 " << a2;
+    if (!wall) EXPECT_NEAR(gb[3] * a2, ref.tb, 0.01 * scale * a2) << "a1 " << a1 << " a2 " << a2;
+    EXPECT_NEAR(ga[1] + gb[1], 0.0, 1e-12 * scale);    // the pair's force balance in V
+  }
+  // equal disks sliding past each other at +-W without spin: 2 pi eta W (a/s)^1/2
+  EXPECT_NEAR(TangentialResistance::sliding(eta, 1.0, 1.0, 0.01) * 2.0, 2.0 * PI * eta * 10.0, 1e-12);
+  EXPECT_DOUBLE_EQ(TangentialResistance::sliding_correction(eta, 1.0, 1.0, 0.5, 0.5), 0.0);
+  EXPECT_GT(TangentialResistance::pumping_correction(eta, 1.0, 1.0, 0.2, 0.5), 0.0);
+}
+
+// The implicit sliding update of two free spinning disks: momentum kept, the
+// sliding speed divided by 1 + k/mu with 1/mu over translation and spin, the
+// squeeze and pumping speeds of equal disks (equal radii and masses) untouched
+TEST(Lubrication, ImplicitSlidingUpdate)
+{
+  const double e[3] = {0.6, 0.8, 0.0};
+  const double ma = 2.0, mb = 2.0, k = 11.0;
+  // spin entry a Omega_z: inverse mass a^2/I_z = 2/M for a disk
+  const double ima[4] = {1 / ma, 1 / ma, 1 / ma, 2 / ma}, imb[4] = {1 / mb, 1 / mb, 1 / mb, 2 / mb};
+  double xa[4] = {0.4, -1.0, 0.0, 0.3}, xb[4] = {-0.6, 0.2, 0.0, 0.9};
+  const SDPD::PairMode slide = SDPD::sliding_mode(0, 1, e, false);
+  const SDPD::PairMode squeeze = SDPD::squeeze_mode(0, 1, e);
+  const SDPD::PairMode pump = SDPD::pumping_mode(0, 1, e, 1.0, 1.0);
+  double u0, inv_mu, n0, p0, dummy;
+  SDPD::mode_velocity(slide, xa, ima, xb, imb, u0, inv_mu);
+  SDPD::mode_velocity(squeeze, xa, ima, xb, imb, n0, dummy);
+  SDPD::mode_velocity(pump, xa, ima, xb, imb, p0, dummy);
+  EXPECT_NEAR(inv_mu, 1 / ma + 1 / mb + 2 / ma + 2 / mb, 1e-14);
+  const double px = ma * xa[0] + mb * xb[0], py = ma * xa[1] + mb * xb[1];
+  SDPD::implicit_mode(slide, k, 0.0, xa, ima, xb, imb);
+  double u1, n1, p1;
+  SDPD::mode_velocity(slide, xa, ima, xb, imb, u1, dummy);
+  SDPD::mode_velocity(squeeze, xa, ima, xb, imb, n1, dummy);
+  SDPD::mode_velocity(pump, xa, ima, xb, imb, p1, dummy);
+  EXPECT_NEAR(u1, u0 / (1.0 + k * inv_mu), 1e-14);
+  EXPECT_NEAR(n1, n0, 1e-14);
+  EXPECT_NEAR(p1, p0, 1e-14);    // equal disks: the modes are independent
+  EXPECT_NEAR(ma * xa[0] + mb * xb[0], px, 1e-14);
+  EXPECT_NEAR(ma * xa[1] + mb * xb[1], py, 1e-14);
 }

@@ -38,7 +38,9 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using SDPD::SOLID_DOF;
 using SDPD::SqueezeResistance;
+using SDPD::TangentialResistance;
 
 namespace {
 const char cite_split[] =
@@ -69,7 +71,7 @@ int exponent_of(LAMMPS *lmp, const char *word, const char *what)
 FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rigid(nullptr), dim(domain->dimension), sc(-1.0), eta(-1.0), f0(0.0),
     rep_length(-1.0), rep_cut_factor(5.0), tol(1e-3), exp_first(1), exp_max(12),
-    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), kick_first(false), eta_used(0.0),
+    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), kick_first(false), tangential(false), eta_used(0.0),
     sc_used(0.0), tau_inv(0.0), rep_cut(0.0),
     radius_max(0.0), sweep_exp(1), steps(0), sweeps_total(0), steps_at_max(0), last_sweeps(0),
     n_lubricated(0), n_repelling(0), last_residual(0.0),
@@ -144,6 +146,13 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
         kick_first = true;
       else
         error->all(FLERR, "Fix {}: kick must be spread or first, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else if (kw == "tangential") {
+      need(2, "tangential");
+      tangential = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      if (tangential && dim != 2)
+        error->all(FLERR, "Fix {}: tangential yes is for 2D disks (in 3D the shear resistance diverges "
+                   "only logarithmically and SPH carries it)", STYLE);
       iarg += 2;
     } else if (kw == "explicit") {
       need(2, "explicit");
@@ -228,13 +237,18 @@ void FixLubricateSplit::init()
   active.assign(nbody, 0);
   MPI_Allreduce(local.data(), active.data(), nbody, MPI_INT, MPI_MAX, world);
 
-  inv_mass.assign(3 * nbody, 0.0);
+  inv_mass.assign(SOLID_DOF * nbody, 0.0);
   double **fflag = rigid->body_force_flags();
+  double **tflag = rigid->body_torque_flags();
   const double *mass = rigid->body_mass();
   double radius_min = 1e300;
   radius_max = 0.0;
   for (int ib = 0; ib < nbody; ib++) {
-    for (int d = 0; d < 3; d++) inv_mass[3 * ib + d] = fflag[ib][d] / mass[ib];
+    for (int d = 0; d < 3; d++) inv_mass[SOLID_DOF * ib + d] = fflag[ib][d] / mass[ib];
+    // the spin entry is the surface speed a Omega_z: its inverse mass is a^2/I_z
+    const double a = rigid->radius_of(ib);
+    if (tangential && !rigid->is_plane_wall(ib) && a > 0.0)
+      inv_mass[SOLID_DOF * ib + 3] = tflag[ib][2] * a * a / rigid->inertia_z(ib);
     if (active[ib] && !rigid->is_plane_wall(ib)) {
       radius_min = MIN(radius_min, rigid->radius_of(ib));
       radius_max = MAX(radius_max, rigid->radius_of(ib));
@@ -251,10 +265,10 @@ void FixLubricateSplit::init()
       error->all(FLERR, "Fix {}: two radii plus the interaction range ({}) exceed half the periodic "
                  "box length {} in dimension {}", STYLE, reach, domain->prd[d], d + 1);
 
-  v_start.assign(3 * nbody, 0.0);
+  v_start.assign(SOLID_DOF * nbody, 0.0);
   v_fine = v_coarse = v_trial = step_kick = v_start;
   j_fine = j_coarse = j_trial = v_start;
-  prescribed_force.assign(3 * nbody, 0.0);
+  prescribed_force.assign(SOLID_DOF * nbody, 0.0);
   steps = sweeps_total = steps_at_max = 0;
   substeps_total = passes_total = substeps_at_pass_max = 0;
   stage_time = 0.0;
@@ -335,10 +349,8 @@ void FixLubricateSplit::velocity_stage()
   last_residual = 0.0;
   if (lubricated.empty()) return;
 
-  const int nbody = rigid->body_count();
-  double **v = rigid->body_velocity();
-  for (int ib = 0; ib < nbody; ib++)
-    for (int d = 0; d < 3; d++) v_start[3 * ib + d] = v[ib][d];
+  collect_modes();
+  load_velocities();
   spread_kick();
 
   if (explicit_substeps > 0) {
@@ -352,10 +364,55 @@ void FixLubricateSplit::velocity_stage()
   }
   sweeps_total += last_sweeps;
 
-  for (int ib = 0; ib < nbody; ib++)
-    for (int d = 0; d < 3; d++) v[ib][d] = v_fine[3 * ib + d];
+  store_velocities();
   const double dt = update->dt;
   for (size_t k = 0; k < j_fine.size(); k++) prescribed_force[k] = j_fine[k] / dt;
+}
+
+// the squeeze of every lubricated pair, and with tangential yes its sliding
+// and pumping modes (TangentialResistance, shifted by their values at s_c)
+void FixLubricateSplit::collect_modes()
+{
+  modes.clear();
+  const double dt = update->dt;
+  for (const auto &p : lubricated) {
+    const double allowed = gap_tol * p.gap / dt;
+    modes.push_back(ModeTerm{SDPD::squeeze_mode(p.a, p.b, p.e), p.c, allowed});
+    if (!tangential) continue;
+    const bool wall = rigid->is_plane_wall(p.b);
+    const double ra = rigid->radius_of(p.a), rb = wall ? -1.0 : rigid->radius_of(p.b);
+    const double slide = TangentialResistance::sliding_correction(eta_used, ra, rb, p.gap, sc_used);
+    const double pump = TangentialResistance::pumping_correction(eta_used, ra, rb, p.gap, sc_used);
+    modes.push_back(ModeTerm{SDPD::sliding_mode(p.a, p.b, p.e, wall), slide, allowed});
+    modes.push_back(ModeTerm{SDPD::pumping_mode(p.a, p.b, p.e, ra, rb), pump, allowed});
+  }
+}
+
+// body velocities (and with tangential yes the disks' surface spin speed
+// a Omega_z) into v_start, and back from v_fine
+void FixLubricateSplit::load_velocities()
+{
+  double **v = rigid->body_velocity();
+  for (int ib = 0; ib < rigid->body_count(); ib++) {
+    double *x = &v_start[SOLID_DOF * ib];
+    for (int d = 0; d < 3; d++) x[d] = v[ib][d];
+    const double a = rigid->radius_of(ib);
+    x[3] = (tangential && !rigid->is_plane_wall(ib) && a > 0.0) ? a * rigid->spin_z(ib) : 0.0;
+  }
+}
+
+void FixLubricateSplit::store_velocities()
+{
+  double **v = rigid->body_velocity();
+  for (int ib = 0; ib < rigid->body_count(); ib++) {
+    const int k = SOLID_DOF * ib;
+    for (int d = 0; d < 3; d++) v[ib][d] = v_fine[k + d];
+    // fix rigid integrates the angular momentum and takes Omega from it
+    if (inv_mass[k + 3] > 0.0) {
+      const double a = rigid->radius_of(ib);
+      rigid->add_angular_impulse_z(ib, (v_fine[k + 3] - v_start[k + 3]) * rigid->inertia_z(ib) / a);
+    }
+  }
 }
 
 // 2^m against 2^(m-1) sweeps; coarser while that stays below tol, finer until
@@ -400,12 +457,13 @@ void FixLubricateSplit::adaptive_solve()
   last_residual = e;
 }
 
-void FixLubricateSplit::accumulate_prescribed(const NearPair &p, double impulse,
+void FixLubricateSplit::accumulate_prescribed(const SDPD::PairMode &m, double impulse,
                                               std::vector<double> &j) const
 {
-  for (int d = 0; d < 3; d++) {
-    if (inv_mass[3 * p.a + d] == 0.0) j[3 * p.a + d] += impulse * p.e[d];
-    if (inv_mass[3 * p.b + d] == 0.0) j[3 * p.b + d] -= impulse * p.e[d];
+  const int a = SOLID_DOF * m.a, b = SOLID_DOF * m.b;
+  for (int d = 0; d < SOLID_DOF; d++) {
+    if (inv_mass[a + d] == 0.0) j[a + d] += impulse * m.ja[d];
+    if (inv_mass[b + d] == 0.0) j[b + d] += impulse * m.jb[d];
   }
 }
 
@@ -421,13 +479,16 @@ void FixLubricateSplit::spread_kick()
 {
   if (kick_first) return;
   double **fcm = rigid->body_force();
+  double **torque = rigid->body_torque();
   const double dt = update->dt;
-  for (int ib = 0; ib < rigid->body_count(); ib++)
-    for (int d = 0; d < 3; d++) {
-      const int k = 3 * ib + d;
-      step_kick[k] = dt * fcm[ib][d] * inv_mass[k];
-      v_start[k] -= step_kick[k];
-    }
+  for (int ib = 0; ib < rigid->body_count(); ib++) {
+    const int k = SOLID_DOF * ib;
+    for (int d = 0; d < 3; d++) step_kick[k + d] = dt * fcm[ib][d] * inv_mass[k + d];
+    // the spin entry a Omega_z: generalized force T_z/a
+    const double a = rigid->radius_of(ib);
+    step_kick[k + 3] = inv_mass[k + 3] > 0.0 ? dt * torque[ib][2] / a * inv_mass[k + 3] : 0.0;
+    for (int d = 0; d < SOLID_DOF; d++) v_start[k + d] -= step_kick[k + d];
+  }
 }
 
 // the kick of one of nsub sub-steps (null with kick first)
@@ -451,19 +512,16 @@ void FixLubricateSplit::solve_implicit(int nsweep, std::vector<double> &v, std::
 {
   v = v_start;
   std::fill(j.begin(), j.end(), 0.0);
-  const int n = (int) lubricated.size();
-  const double dt = update->dt, dts = dt / nsweep;
+  const int n = (int) modes.size();
+  const double dts = update->dt / nsweep;
   coupled.resize(n);
   held.resize(n);
-  for (int k = 0; k < n; k++) {
-    const auto &p = lubricated[k];
-    coupled[k] = SDPD::CoupledPair{p.a, p.b, {p.e[0], p.e[1], p.e[2]}, p.c * dts, gap_tol * p.gap / dt};
-  }
+  for (int k = 0; k < n; k++) coupled[k] = SDPD::CoupledPair{modes[k].mode, modes[k].c * dts, modes[k].allowed};
   for (int s = 0; s < nsweep; s++) {
     const int passes =
         SDPD::solve_coupled_substep(coupled.data(), n, v.data(), inv_mass.data(), kick_of(nsweep),
                                     rigid->body_count(), held.data(), pass_max);
-    for (int k = 0; k < n; k++) accumulate_prescribed(lubricated[k], held[k], j);
+    for (int k = 0; k < n; k++) accumulate_prescribed(modes[k].mode, held[k], j);
     substeps_total++;
     passes_total += std::abs(passes);
     if (passes < 0 && pass_max > 1) {
@@ -482,24 +540,21 @@ void FixLubricateSplit::solve_explicit(int nsub, std::vector<double> &v, std::ve
 {
   v = v_start;
   std::fill(j.begin(), j.end(), 0.0);
-  explicit_impulse.resize(lubricated.size());
+  explicit_impulse.resize(modes.size());
   const double dts = update->dt / nsub;
   const double *kick = kick_of(nsub);
   for (int s = 0; s < nsub; s++) {
     if (kick)
       for (size_t k = 0; k < v.size(); k++) v[k] += kick[k];
-    for (size_t k = 0; k < lubricated.size(); k++) {
-      const auto &p = lubricated[k];
-      explicit_impulse[k] = SDPD::explicit_squeeze(p.c * dts, p.e, &v[3 * p.a], &v[3 * p.b]);
+    for (size_t k = 0; k < modes.size(); k++) {
+      const auto &m = modes[k].mode;
+      explicit_impulse[k] = SDPD::explicit_mode(m, modes[k].c * dts, &v[SOLID_DOF * m.a], &v[SOLID_DOF * m.b]);
     }
-    for (size_t k = 0; k < lubricated.size(); k++) {
-      const auto &p = lubricated[k];
-      const double impulse = explicit_impulse[k];
-      for (int d = 0; d < 3; d++) {
-        v[3 * p.a + d] += impulse * inv_mass[3 * p.a + d] * p.e[d];
-        v[3 * p.b + d] -= impulse * inv_mass[3 * p.b + d] * p.e[d];
-      }
-      accumulate_prescribed(p, impulse, j);
+    for (size_t k = 0; k < modes.size(); k++) {
+      const auto &m = modes[k].mode;
+      const int a = SOLID_DOF * m.a, b = SOLID_DOF * m.b;
+      SDPD::apply_mode_impulse(m, explicit_impulse[k], &v[a], &inv_mass[a], &v[b], &inv_mass[b]);
+      accumulate_prescribed(m, explicit_impulse[k], j);
     }
   }
 }
@@ -541,8 +596,12 @@ void FixLubricateSplit::body_forces()
       }
     }
   }
-  for (int ib = 0; ib < rigid->body_count(); ib++)
-    for (int d = 0; d < 3; d++) fcm[ib][d] += prescribed_force[3 * ib + d];
+  // the spin entry's generalized force is T_z/a
+  double **torque = rigid->body_torque();
+  for (int ib = 0; ib < rigid->body_count(); ib++) {
+    for (int d = 0; d < 3; d++) fcm[ib][d] += prescribed_force[SOLID_DOF * ib + d];
+    if (!rigid->is_plane_wall(ib)) torque[ib][2] += prescribed_force[SOLID_DOF * ib + 3] * rigid->radius_of(ib);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -592,5 +651,6 @@ void FixLubricateSplit::restart(char *buf)
 double FixLubricateSplit::memory_usage()
 {
   return (double) ((pairs.capacity() + lubricated.capacity()) * sizeof(NearPair)) +
+      (double) (modes.capacity() * sizeof(ModeTerm)) +
       (double) (10 * v_start.size() + explicit_impulse.capacity() + held.capacity()) * sizeof(double);
 }

@@ -45,6 +45,14 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
     double c;    // lubrication correction coefficient C(gap) - C(s_c)
   };
 
+  // one resisted mode of a lubricated pair (the squeeze, and in 2D with
+  // tangential yes the sliding and pumping modes) and its coefficient
+  struct ModeTerm {
+    SDPD::PairMode mode;
+    double c;
+    double allowed;    // converged change of its velocity over a step (gap_tol gap/dt)
+  };
+
   std::string rigid_id;
   FixRigidNoslipBoundary *rigid;
   int dim;
@@ -61,27 +69,33 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   double gap_tol;            // passes of a sweep converge to this fraction of each gap per step
   int pass_max;              // at most this many passes per sweep
   bool kick_first;           // the step's body-force kick before the sweeps (else one part per sweep)
+  bool tangential;           // 2D: also correct the sliding and pumping modes (with the disks' spin)
 
   // values in use, from the settings or the pair style (init())
   double eta_used, sc_used, tau_inv;
 
   // per body, refreshed in init()
   std::vector<int> active;            // body takes part (has atoms in the fix group)
-  std::vector<double> inv_mass;       // 3 per body: fflag/M (0: prescribed motion)
+  // SOLID_DOF per body (V, a Omega_z; sdpd_lubrication.h): fflag/M, and
+  // a^2/I_z for a free disk's spin with tangential yes (0: prescribed or unused)
+  std::vector<double> inv_mass;
   double rep_cut;                     // repulsion range in gap
   double radius_max;
 
   int sweep_exp;    // current m: 2^m sweeps
   std::vector<NearPair> pairs;         // within the search range (last find_pairs)
   std::vector<NearPair> lubricated;    // gap < s_c, with their coefficients
+  std::vector<ModeTerm> modes;         // the resisted modes of the lubricated pairs
   bigint search_step = -1;             // step of the last find_pairs
-  std::vector<double> v_start, v_fine, v_coarse, v_trial;     // 3 per body
-  std::vector<double> j_fine, j_coarse, j_trial;              // impulses on prescribed bodies
-  std::vector<double> prescribed_force;                       // lubrication on prescribed bodies
+  // SOLID_DOF per body: generalized velocities, the generalized impulses on
+  // prescribed entries, and the lubrication force (and torque/a) on them
+  std::vector<double> v_start, v_fine, v_coarse, v_trial;
+  std::vector<double> j_fine, j_coarse, j_trial;
+  std::vector<double> prescribed_force;
   std::vector<double> explicit_impulse;
-  std::vector<double> step_kick, kick_part;    // 3 per body: dt F/M of the step, and a sweep's part
-  std::vector<SDPD::CoupledPair> coupled;    // the lubricated pairs as the sub-step solver takes them
-  std::vector<double> held;                  // per lubricated pair: its impulse in the sub-step
+  std::vector<double> step_kick, kick_part;    // SOLID_DOF per body: dt F/M of the step, and a sweep's part
+  std::vector<SDPD::CoupledPair> coupled;    // the modes as the sub-step solver takes them
+  std::vector<double> held;                  // per mode: its impulse in the sub-step
 
   // output
   bigint steps, sweeps_total, steps_at_max;
@@ -97,7 +111,10 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   void spread_kick();
   const double *kick_of(int nsub);
   void solve_explicit(int nsub, std::vector<double> &v, std::vector<double> &j);
-  void accumulate_prescribed(const NearPair &p, double impulse, std::vector<double> &j) const;
+  void collect_modes();
+  void load_velocities();
+  void store_velocities();
+  void accumulate_prescribed(const SDPD::PairMode &m, double impulse, std::vector<double> &j) const;
   double relative_change(const std::vector<double> &fine, const std::vector<double> &coarse) const;
   void adaptive_solve();
 };

@@ -345,6 +345,22 @@ void FixRigidNoslipBoundary::setup(int vflag)
   if (stage) stage->body_forces();
 }
 
+double FixRigidNoslipBoundary::spin_z(int ib) const
+{
+  double w[3];
+  MathExtra::angmom_to_omega(angmom[ib], ex_space[ib], ey_space[ib], ez_space[ib], inertia[ib], w);
+  return w[2];
+}
+
+// I_zz = sum_k I_k (e_k . z)^2 over the principal axes e_k
+double FixRigidNoslipBoundary::inertia_z(int ib) const
+{
+  const double *axes[3] = {ex_space[ib], ey_space[ib], ez_space[ib]};
+  double izz = 0.0;
+  for (int k = 0; k < 3; k++) izz += inertia[ib][k] * axes[k][2] * axes[k][2];
+  return izz;
+}
+
 double FixRigidNoslipBoundary::wall_distance(int ib, const double *p, double n[3]) const
 {
   double off[3];

@@ -67,81 +67,161 @@ inline double repulsion(double f0, double tau, double s)
   return f0 * tau / std::expm1(tau * s);
 }
 
-// normal relative velocity u = (va - vb).e and inverse reduced mass 1/mu of a pair
-inline void squeeze_mode(const double e[3], const double va[3], const double ima[3], const double vb[3],
-                         const double imb[3], double &u, double &inv_mu)
+// 2D tangential resistances of two disks (per unit length; a2 <= 0: b is a
+// plane wall), leading order of lubrication theory in the gap h = s + y^2/(2R),
+// R = a1 a2/(a1 + a2) the reduced radius, int dy/h = pi sqrt(2R/s). Two modes
+// dissipate independently (the derivation is in doc/fix_lubricate_split.rst):
+// - sliding, U = (V_a - V_b).t - a1 Omega_a - a2 Omega_b, the relative speed of
+//   the two surfaces in the gap (t = z x e): plane Couette flow, C_S = pi eta
+//   sqrt(2R/s) (two equal disks sliding: 2 pi eta W (a/s)^1/2, stokes2d);
+// - pumping, P = (u_a + u_b)/2 - V_g.t, the surfaces' mean speed in the frame
+//   of the gap point, which moves at V_g = (a2 V_a + a1 V_b)/(a1 + a2): the
+//   Poiseuille flow that carries it, C_P = 4 pi eta sqrt(2R/s). Its shear and
+//   the tangential part of its pressure cancel on equal disks, which then feel
+//   only equal and opposite torques.
+// Like the squeeze, both diverge faster than SPH resolves in 2D (s^-1/2,
+// against the logarithm of 3D spheres), so fix lubricate/split can add them.
+struct TangentialResistance {
+  static constexpr double pi = SqueezeResistance::pi;
+  static double root(double a1, double a2, double s)
+  {
+    const double reduced = a2 > 0.0 ? a1 * a2 / (a1 + a2) : a1;
+    return std::sqrt(2.0 * reduced / s);
+  }
+  static double sliding(double eta, double a1, double a2, double s) { return pi * eta * root(a1, a2, s); }
+  static double pumping(double eta, double a1, double a2, double s) { return 4.0 * sliding(eta, a1, a2, s); }
+  // C(s) - C(s_c) below s_c, zero beyond, as the squeeze's
+  static double sliding_correction(double eta, double a1, double a2, double s, double sc)
+  {
+    return s >= sc ? 0.0 : sliding(eta, a1, a2, s) - sliding(eta, a1, a2, sc);
+  }
+  static double pumping_correction(double eta, double a1, double a2, double s, double sc)
+  {
+    return s >= sc ? 0.0 : pumping(eta, a1, a2, s) - pumping(eta, a1, a2, sc);
+  }
+};
+
+// Each solid takes part in the pair updates with SOLID_DOF generalized
+// velocities: V (3) and the surface speed a Omega_z of its spin about z (2D
+// disks; its inverse "mass" is a^2/I_z). A pair mode is a velocity
+// u = ja.x_a + jb.x_b of the two solids' generalized velocities x; its
+// resistance acts as the generalized impulse lambda ja on a and lambda jb on b
+// (for the spin entry: an angular impulse lambda j[3] a). Every mode has
+// jb = -ja in V, so each impulse conserves momentum.
+constexpr int SOLID_DOF = 4;
+
+struct PairMode {
+  int a, b;
+  double ja[SOLID_DOF], jb[SOLID_DOF];
+};
+
+// the squeeze: u = (V_a - V_b).e, e the unit vector from b to a
+inline PairMode squeeze_mode(int a, int b, const double e[3])
+{
+  return PairMode{a, b, {e[0], e[1], e[2], 0.0}, {-e[0], -e[1], -e[2], 0.0}};
+}
+
+// 2D sliding: U = (V_a - V_b).t - w_a - w_b with t = z x e and w = a Omega_z
+// (a plane wall b does not spin: its spin entry stays 0)
+inline PairMode sliding_mode(int a, int b, const double e[3], bool b_is_wall)
+{
+  const double t[2] = {-e[1], e[0]};
+  return PairMode{a, b, {t[0], t[1], 0.0, -1.0}, {-t[0], -t[1], 0.0, b_is_wall ? 0.0 : -1.0}};
+}
+
+// 2D pumping: P = (delta (V_a - V_b).t - w_a + w_b)/2, delta = (a1 - a2)/(a1 + a2)
+// (-1 for a wall b, a2 -> infinity)
+inline PairMode pumping_mode(int a, int b, const double e[3], double a1, double a2)
+{
+  const double t[2] = {-e[1], e[0]};
+  const bool wall = a2 <= 0.0;
+  const double delta = wall ? -1.0 : (a1 - a2) / (a1 + a2);
+  return PairMode{a, b, {0.5 * delta * t[0], 0.5 * delta * t[1], 0.0, -0.5},
+                  {-0.5 * delta * t[0], -0.5 * delta * t[1], 0.0, wall ? 0.0 : 0.5}};
+}
+
+// the mode's velocity u and inverse reduced mass 1/mu = sum j^2/m over both
+// solids' entries (x and inverse masses with SOLID_DOF entries per solid)
+inline void mode_velocity(const PairMode &m, const double *xa, const double *ima, const double *xb,
+                          const double *imb, double &u, double &inv_mu)
 {
   u = inv_mu = 0.0;
-  for (int d = 0; d < 3; d++) {
-    u += (va[d] - vb[d]) * e[d];
-    inv_mu += e[d] * e[d] * (ima[d] + imb[d]);
+  for (int d = 0; d < SOLID_DOF; d++) {
+    u += m.ja[d] * xa[d] + m.jb[d] * xb[d];
+    inv_mu += m.ja[d] * m.ja[d] * ima[d] + m.jb[d] * m.jb[d] * imb[d];
   }
 }
 
-// Implicit squeeze update of one pair over a sub-step: k = c dt_s, e unit
-// vector from b to a, inverse masses per component (0 for prescribed motion),
-// held the impulse on a this pair has already given in the sub-step (0 on the
-// first pass). Solves the pair's implicit equation J = -k u~ for its total
-// impulse J with the other pairs' impulses fixed: with 1/mu = sum_d e_d^2 (ima_d
-// + imb_d) the correction is -(held + k u)/(1 + k/mu), equal and opposite on the
-// two solids; on the first pass u~ = u/(1 + k/mu). Returns the correction.
-inline double implicit_squeeze(double k, double held, const double e[3], double va[3],
-                               const double ima[3], double vb[3], const double imb[3])
+// gives the generalized impulse lambda (j on each solid) to the two solids
+inline void apply_mode_impulse(const PairMode &m, double lambda, double *xa, const double *ima, double *xb,
+                               const double *imb)
+{
+  for (int d = 0; d < SOLID_DOF; d++) {
+    xa[d] += lambda * ima[d] * m.ja[d];
+    xb[d] += lambda * imb[d] * m.jb[d];
+  }
+}
+
+// Implicit update of one mode over a sub-step: k = c dt_s, inverse masses per
+// entry (0 for prescribed motion), held the impulse this mode has already given
+// in the sub-step (0 on the first pass). Solves the mode's implicit equation
+// J = -k u~ for its total impulse J with the other modes' impulses fixed: the
+// correction is -(held + k u)/(1 + k/mu); on the first pass u~ = u/(1 + k/mu).
+// Returns the correction.
+inline double implicit_mode(const PairMode &m, double k, double held, double *xa, const double *ima, double *xb,
+                            const double *imb)
 {
   double u, inv_mu;
-  squeeze_mode(e, va, ima, vb, imb, u, inv_mu);
+  mode_velocity(m, xa, ima, xb, imb, u, inv_mu);
   const double impulse = -(held + k * u) / (1.0 + k * inv_mu);
-  for (int d = 0; d < 3; d++) {
-    va[d] += impulse * ima[d] * e[d];
-    vb[d] -= impulse * imb[d] * e[d];
-  }
+  apply_mode_impulse(m, impulse, xa, ima, xb, imb);
   return impulse;
 }
 
-// The change of the normal relative velocity the next implicit_squeeze of the
-// pair would make (its residual in velocity units), without applying it
-inline double squeeze_residual(double k, double held, const double e[3], const double va[3],
-                               const double ima[3], const double vb[3], const double imb[3])
+// The change of the mode's velocity the next implicit_mode would make (its
+// residual in velocity units), without applying it
+inline double mode_residual(const PairMode &m, double k, double held, const double *xa, const double *ima,
+                            const double *xb, const double *imb)
 {
   double u, inv_mu;
-  squeeze_mode(e, va, ima, vb, imb, u, inv_mu);
+  mode_velocity(m, xa, ima, xb, imb, u, inv_mu);
   return (held + k * u) * inv_mu / (1.0 + k * inv_mu);
 }
 
-// One pair of the coupled sub-step problem below: solids a and b (indices of
-// 3-vectors), e the unit vector from b to a, k = c dt_s, and the largest change
-// of its normal relative velocity still taken as converged
+// One mode of the coupled sub-step problem below, k = c dt_s, and the largest
+// change of its velocity still taken as converged
 struct CoupledPair {
-  int a, b;
-  double e[3];
+  PairMode mode;
   double k;
   double allowed;
 };
 
-// The implicit sub-step of pairs coupled through shared solids, J_p = -k_p u~_p
-// for every pair, by passes over the pairs in sequence with the latest
+// The implicit sub-step of modes coupled through shared solids, J_p = -k_p u~_p
+// for every mode, by passes over the modes in sequence with the latest
 // velocities (Gauss-Seidel; the system is symmetric positive definite, so the
-// passes converge). kick (3 per solid, or null), the sub-step's share of the
-// other forces, is added to v first. held[p] (n values) returns each pair's
-// impulse on a. Stops when no pair's next correction exceeds its allowance, or
-// after max_passes passes; returns the passes made, negated if not converged.
-inline int solve_coupled_substep(const CoupledPair *pairs, int n, double *v, const double *inv_mass,
+// passes converge). x and inv_mass hold SOLID_DOF entries per solid; kick (the
+// same layout, or null), the sub-step's share of the other forces, is added to
+// x first. held[p] (n values) returns each mode's impulse. Stops when no mode's
+// next correction exceeds its allowance, or after max_passes passes; returns
+// the passes made, negated if not converged.
+inline int solve_coupled_substep(const CoupledPair *pairs, int n, double *x, const double *inv_mass,
                                  const double *kick, int nsolid, double *held, int max_passes)
 {
   if (kick)
-    for (int k = 0; k < 3 * nsolid; k++) v[k] += kick[k];
+    for (int k = 0; k < SOLID_DOF * nsolid; k++) x[k] += kick[k];
   for (int p = 0; p < n; p++) held[p] = 0.0;
+  auto at = [](int solid) { return SOLID_DOF * solid; };
   for (int pass = 1;; pass++) {
     for (int p = 0; p < n; p++) {
       const CoupledPair &q = pairs[p];
-      held[p] += implicit_squeeze(q.k, held[p], q.e, &v[3 * q.a], &inv_mass[3 * q.a], &v[3 * q.b],
-                                  &inv_mass[3 * q.b]);
+      const int a = at(q.mode.a), b = at(q.mode.b);
+      held[p] += implicit_mode(q.mode, q.k, held[p], &x[a], &inv_mass[a], &x[b], &inv_mass[b]);
     }
     bool converged = true;
     for (int p = 0; p < n && converged; p++) {
       const CoupledPair &q = pairs[p];
-      const double du = squeeze_residual(q.k, held[p], q.e, &v[3 * q.a], &inv_mass[3 * q.a],
-                                         &v[3 * q.b], &inv_mass[3 * q.b]);
+      const int a = at(q.mode.a), b = at(q.mode.b);
+      const double du = mode_residual(q.mode, q.k, held[p], &x[a], &inv_mass[a], &x[b], &inv_mass[b]);
       converged = std::fabs(du) <= q.allowed;
     }
     if (converged) return pass;
@@ -149,12 +229,12 @@ inline int solve_coupled_substep(const CoupledPair *pairs, int n, double *v, con
   }
 }
 
-// Explicit (forward Euler) squeeze impulse of one pair from the current
-// velocities: -k u; stable only for k/mu < 2
-inline double explicit_squeeze(double k, const double e[3], const double va[3], const double vb[3])
+// Explicit (forward Euler) impulse of one mode from the current velocities:
+// -k u; stable only for k/mu < 2
+inline double explicit_mode(const PairMode &m, double k, const double *xa, const double *xb)
 {
   double u = 0.0;
-  for (int d = 0; d < 3; d++) u += (va[d] - vb[d]) * e[d];
+  for (int d = 0; d < SOLID_DOF; d++) u += m.ja[d] * xa[d] + m.jb[d] * xb[d];
   return -k * u;
 }
 

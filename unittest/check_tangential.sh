@@ -1,0 +1,46 @@
+#!/bin/bash
+# fix lubricate/split tangential yes (2D): (1) disks of radii 1 and 1.5 held
+# sliding past each other at +-V without spin: against the squeeze alone, the
+# fix adds the sliding and pumping corrections of TangentialResistance to the
+# force along the motion and the torques of both disks (doc page, derivation);
+# (2) free disks kicked across their line of centres: the momentum of fluid +
+# disks is conserved with the spin taking part in the implicit sweeps, and 2
+# ranks give the run of 1 rank.
+set -eu
+top=$1 lmp=$2 inputs=$3 work=$4
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+"$top/tools/build_suspension" --dim 2 --box 10 8 --dx 0.1 --rc 0.45 --at 3 4 --at 5.6 4 \
+  --radii 1.0 1.5 -o data.poly > /dev/null
+for run in "slide squeeze" "slide tangential" "free tangential"; do
+  set -- $run
+  "$lmp" -in "$inputs/in.tangential-disks" -var data data.poly -var mode $1 -var lub $2 \
+    -log log.$1.$2 -screen none
+done
+mpirun --allow-run-as-root --oversubscribe -np 2 "$lmp" -in "$inputs/in.tangential-disks" -var data data.poly \
+  -var mode free -var lub tangential -log log.free.np2 -screen none
+/usr/bin/python3 - "$top/tools" <<'PY'
+import math
+import sys
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+from sdpdtools.lammps import thermo_blocks
+squeeze, tangential, free, free2 = (thermo_blocks(open(f"log.{run}").read())[-1]
+                                    for run in ("slide.squeeze", "slide.tangential", "free.tangential", "free.np2"))
+# the impulse of the last step is taken at the positions of the step before
+gap, V, eta, a1, a2, sc = tangential["v_gap"][-2], 0.05, 1.0, 1.0, 1.5, 0.225
+R = a1 * a2 / (a1 + a2)
+cs = math.pi * eta * (math.sqrt(2 * R / gap) - math.sqrt(2 * R / sc))    # sliding; pumping is 4 cs
+delta = (a1 - a2) / (a1 + a2)
+# disk 1 at -x of disk 2, moving +y: sliding speed U = 2V, pumping P = delta V
+expect = {"v_F1y": -(2 * cs + 4 * cs * delta ** 2 / 2) * V,
+          "v_T1": -2 * a1 * cs * V * (1 + delta), "v_T2": -2 * a2 * cs * V * (1 - delta)}
+errs = {k: abs(tangential[k][-1] - squeeze[k][-1] - e) / abs(e) for k, e in expect.items()}
+drift = (max(np.max(np.abs(free[c] - free[c][0])) for c in ("v_px", "v_py"))
+         / math.hypot(free["v_px"][0], free["v_py"][0]))
+ranks = max(np.max(np.abs(free[c] - free2[c])) / np.max(np.abs(free[c])) for c in ("v_gap", "v_T1", "v_T2"))
+ok = max(errs.values()) < 1e-4 and drift < 1e-12 and ranks < 1e-10
+print("tangential: extra force/torques " + ", ".join(
+    f"{k[2:]} {tangential[k][-1] - squeeze[k][-1]:.8g} vs {e:.8g}" for k, e in expect.items())
+    + f" (gap {gap:.4g}, worst rel. error {max(errs.values()):.2g}); free disks: momentum drift {drift:.2g}, "
+    f"2 ranks against 1 {ranks:.2g} ({'PASS' if ok else 'FAIL'})")
+PY
