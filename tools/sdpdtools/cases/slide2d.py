@@ -77,11 +77,19 @@ def rc(dx):
     return 4.5 * dx
 
 
-def slide_run(work, box, s, dx=0.2, offset=OFFSET, nprocs=1, Re=0.1, beta_max=1.5):
+# fix lubricate/split tangential yes: the gaps below its s_c = r_c/2 (0.45 a at
+# dx 0.2, 0.225 a at dx 0.1), wide box at dx 0.2 and small box at dx 0.1; its
+# checks over r_c/4 ... 0.05 a, 5 % as squeeze2d's corrected squeeze
+CORRECTED_GAPS = tuple(s for s in GAPS if s < rc(0.2) / 2)
+CORRECTED_FINE_GAPS = tuple(s for s in FINE_GAPS if s < rc(0.1) / 2)
+
+
+def slide_run(work, box, s, dx=0.2, offset=OFFSET, nprocs=1, Re=0.1, beta_max=1.5, tangential=False):
     """One pass at gap s (a finished run is reused): (F/(eta W), torque on
-    disk 1/(eta W a)) when the disks pass each other"""
+    disk 1/(eta W a)) when the disks pass each other; tangential: with fix
+    lubricate/split tangential yes"""
     wd = os.path.join(work, f"{box[0]:g}x{box[1]:g}_dx{dx:g}_s{s:g}_o{offset:g}" + (f"_Re{Re:g}" if Re != 0.1 else "")
-                      + (f"_beta{beta_max:g}" if beta_max != 1.5 else ""))
+                      + (f"_beta{beta_max:g}" if beta_max != 1.5 else "") + ("_tangential" if tangential else ""))
     os.makedirs(wd, exist_ok=True)
     data = os.path.join(wd, "data.slide")
     x0, y0 = 0.5 * box[0] - 1.0 - 0.5 * s, 0.5 * box[1]
@@ -89,7 +97,10 @@ def slide_run(work, box, s, dx=0.2, offset=OFFSET, nprocs=1, Re=0.1, beta_max=1.
                     "--rc", f"{rc(dx):.10g}", "--radius", "1", "-o", data,
                     "--at", str(x0), str(y0 - 0.5 * offset), "--at", str(box[0] - x0), str(y0 + 0.5 * offset)],
                    check=True, capture_output=True)
-    run(SCRIPT, wd, dict(data=data, dx=dx, offset=offset, Re=Re, beta_max=beta_max), nprocs=nprocs, reuse=True)
+    settings = dict(data=data, dx=dx, offset=offset, Re=Re, beta_max=beta_max)
+    if tangential:
+        settings["tangential"] = "yes"
+    run(SCRIPT, wd, settings, nprocs=nprocs, reuse=True)
     rows = read_fix_ave_time(os.path.join(wd, "slide.dat"))
     offsets, gaps, lam, torque = rows[:, 1], rows[:, 2], rows[:, 4], rows[:, 5]
     at_crossing = crossing(offsets, gaps, s, NAME)
@@ -113,25 +124,36 @@ def full(work, v):
     small = {s: slide_run(work, SMALL_BOX, s) for s in GAPS}
     fine = {s: slide_run(work, SMALL_BOX, s, dx=0.1) for s in FINE_GAPS}
     capped = {s: slide_run(work, SMALL_BOX, s, beta_max=CAP) for s in CAP_GAPS}
+    corrected = {s: slide_run(work, WIDE_BOX, s, tangential=True) for s in CORRECTED_GAPS}
+    corrected_fine = {s: slide_run(work, SMALL_BOX, s, dx=0.1, tangential=True) for s in CORRECTED_FINE_GAPS}
     rows = []
     for s in GAPS:
         (F, T), (lam, tq) = exact[s], wide[s]
+        what = "r_c/4" if abs(s - rc(0.2) / 4) < 1e-12 else f"{s:g} a"
         if s >= CHECK_DOWN_TO - 1e-12:
-            what = "r_c/4" if abs(s - rc(0.2) / 4) < 1e-12 else f"{s:g} a"
             v.check(NAME, lam, F, 5.0, what=f"sliding force/(eta W) at s = {what}, SPH alone, dx 0.2, box 40x28, "
                     "vs exact 2D Stokes (unbounded)")
+        if s in corrected and s <= CHECK_DOWN_TO + 1e-12:
+            v.check(NAME, corrected[s][0], F, 5.0, what=f"sliding force/(eta W) at s = {what}, SPH + lubricate/split "
+                    "tangential yes (s_c = r_c/2), dx 0.2, box 40x28, vs exact 2D Stokes (unbounded)")
         extra = (f"; dx 0.1, box 20x14: force {fine[s][0] / F:.3f}, torque {fine[s][1] / T:.3f}" if s in fine else "")
         extra += (f"; beta_max {CAP:g}, dx 0.2, box 20x14: force {capped[s][0] / F:.3f}, torque {capped[s][1] / T:.3f}"
                   if s in capped else "")
+        extra += (f"; tangential yes, dx 0.2, box 40x28: force {corrected[s][0] / F:.3f}, torque "
+                  f"{corrected[s][1] / T:.3f}" if s in corrected else "")
+        extra += (f"; tangential yes, dx 0.1, box 20x14: force {corrected_fine[s][0] / F:.3f}, torque "
+                  f"{corrected_fine[s][1] / T:.3f}" if s in corrected_fine else "")
         print(f"{NAME} s = {s:g} a: exact force {F:.4f}, torque {T:.4f}; SPH alone / exact, dx 0.2: box 40x28 force "
               f"{lam / F:.3f}, torque {tq / T:.3f}; box 20x14 force {small[s][0] / F:.3f}, torque "
               f"{small[s][1] / T:.3f}{extra} (information)", flush=True)
-        rows.append((s, F, T, lam, tq, small[s][0], small[s][1], *(fine[s] if s in fine else (math.nan,) * 2),
-                     *(capped[s] if s in capped else (math.nan,) * 2)))
+        nan2 = (math.nan,) * 2
+        rows.append((s, F, T, lam, tq, small[s][0], small[s][1], *(fine.get(s, nan2)), *(capped.get(s, nan2)),
+                     *(corrected.get(s, nan2)), *(corrected_fine.get(s, nan2))))
     out_dir = results_dir(NAME)
     write_table(os.path.join(out_dir, "slide2d.dat"),
                 "gap/a  exact: F/(eta W) T/(eta W a)  SPH alone dx 0.2 box 40x28: F T  dx 0.2 box 20x14: F T  "
-                "dx 0.1 box 20x14: F T  beta_max 10, dx 0.2, box 20x14: F T (nan: not run); T the torque on disk 1 "
+                "dx 0.1 box 20x14: F T  beta_max 10, dx 0.2, box 20x14: F T  SPH + lubricate/split tangential yes: "
+                "dx 0.2 box 40x28: F T  dx 0.1 box 20x14: F T (nan: not run); T the torque on disk 1 "
                 "(moving +y, the other at +x)", rows)
     rows = np.array(rows)
     fig, (ax, ratio_ax) = plt.subplots(1, 2, figsize=(13, 4.8))
@@ -152,6 +174,10 @@ def full(work, v):
     ratio_ax.semilogx(rows[:, 0], rows[:, 9] / rows[:, 1], "gD", label=f"force, beta_max {CAP:g}, dx 0.2, box 20x14")
     ratio_ax.semilogx(rows[:, 0], rows[:, 10] / rows[:, 2], "gd", mfc="none",
                       label=f"torque, beta_max {CAP:g}, dx 0.2, box 20x14")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 11] / rows[:, 1], "m*-", label="force, tangential yes, dx 0.2, box 40x28")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 12] / rows[:, 2], "mx--", label="torque, tangential yes, dx 0.2, box 40x28")
+    ratio_ax.semilogx(rows[:, 0], rows[:, 13] / rows[:, 1], "kP", label="force, tangential yes, dx 0.1, box 20x14")
+    ax.loglog(rows[:, 0], rows[:, 11], "m*", label="force, SPH + tangential correction, dx 0.2 (box 40x28)")
     ratio_ax.axhspan(0.95, 1.05, color="0.9")
     ratio_ax.axhline(1.0, color="k", lw=0.8)
     for axis in (ax, ratio_ax):
@@ -160,5 +186,5 @@ def full(work, v):
         axis.set_xlabel("gap s / a  (grey: r_c/4 at dx 0.1, 0.2)")
         axis.legend(fontsize=7)
     ax.set_ylabel("F / (eta W), -T / (eta W a)")
-    ratio_ax.set_ylabel("SPH alone / exact")
+    ratio_ax.set_ylabel("simulated / exact")
     save_png(fig, os.path.join(out_dir, "slide2d.png"))

@@ -398,12 +398,14 @@ def boundary_pressure_study(work, finished=None):
 # rate, further in.two_disks settings) run at dx 0.2 unless the settings give
 # dx (the half rate: is the late turn the fluid's inertia? the no-slip cap
 # beta_max 10, which carries the 2D sliding force down to r_c/4 (slide2d),
-# with s_c = r_c/2 and r_c/4; dx 0.1: does the turn converge with resolution?)
+# with s_c = r_c/2 and r_c/4; dx 0.1: does the turn converge with resolution?
+# fix lubricate/split tangential yes, its 2D sliding correction, session 38)
 # and the strains
 DEEP_START = (0.0, 2.05)
 DEEP_RUNS = ((20.0, 1.0, {}), (40.0, 1.0, {}), (20.0, 0.5, {}), (20.0, 1.0, {"beta_max": 10.0}),
-             (20.0, 1.0, {"beta_max": 10.0, "sc_rc": 0.25}), (20.0, 1.0, {"dx": 0.1}))
-DEEP_TAGS = {"beta_max": "beta", "sc_rc": "sc", "dx": "dx"}
+             (20.0, 1.0, {"beta_max": 10.0, "sc_rc": 0.25}), (20.0, 1.0, {"dx": 0.1}),
+             (20.0, 1.0, {"tangential": 1}))
+DEEP_TAGS = {"beta_max": "beta", "sc_rc": "sc", "dx": "dx", "tangential": "tan"}
 DEEP_STRAINS = 8.0
 
 
@@ -514,6 +516,57 @@ def lubrication_off_study(work, committed=False):
     gaps.append(f"#   {'Stokes in the channel':<25} smallest gap {smallest_gap(r_ref):.3f} a")
     lines += v.lines + gaps
     write_report("open_nolub.txt", lines)
+
+
+def tangential_study(work, finished=None, committed=False):
+    """results/tangential.txt and .png, closed_tangential.dat, open_tangential.dat:
+    the 20-box closed and open starts at dx 0.2 with SETUP and fix
+    lubricate/split tangential yes (its 2D sliding and pumping correction;
+    ~25 min each on one core), beside the committed runs without it, each
+    against Stokes flow in the channel with full()'s checks and the smallest
+    gap. finished: {closed|open: centres.dat} of runs already made;
+    committed: the tangential runs from their results .dat."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    finished = finished or {}
+    lines = ["# two_disks (M1): the 20-box closed and open starts, dx 0.2, SETUP, the case's rate, with fix "
+             "lubricate/split's squeeze correction only (the committed runs) and with tangential yes, against "
+             "Stokes flow in the same channel",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
+             "two_disks.tangential_study('W')\" (PYTHONPATH=tools; committed=True reports the committed "
+             "trajectories again)"]
+    os.makedirs(work, exist_ok=True)
+    v = Verdicts()
+    gaps = []
+    fig, ax = plt.subplots(figsize=(8.0, 6.0))
+    for start, (offset, nstrain) in TRAJECTORIES.items():
+        name = f"{start}_tangential"
+        runs = ((start, "squeeze only (committed)", read_committed(start)),
+                (name, "tangential yes", trajectory_of(
+                    start, finished, committed and name,
+                    lambda: simulate(work, start, offset, nstrain, tag="_box20_tan1", **SETUP, tangential=1))))
+        for key, label, (strain, r_sim) in runs:
+            r_ref = confined_reference(r_sim[0], strain, 20.0,
+                                       cache=os.path.join(work, f"confined_{start}_box20_to{strain[-1]:.0f}.dat"))
+            compare(v, f"{NAME} tangential", f"{start}, {label}", strain, r_sim, r_ref)
+            gaps.append(f"#   {start}, {label:<25} smallest gap {smallest_gap(r_sim):.3f} a")
+            ax.plot(r_sim.real, r_sim.imag, "o" if key == start else "s", ms=1.5, label=f"{start}: SDPD, {label}")
+        gaps.append(f"#   {start}, {'Stokes in the channel':<25} smallest gap {smallest_gap(r_ref):.3f} a")
+        ax.plot(r_ref.real, r_ref.imag, "k-", lw=1.0, label=f"{start}: Stokes in the channel")
+        # the last of runs: the tangential one
+        write_trajectory(name, f"20-box {start} start, dx 0.2, SETUP, the case's rate, fix lubricate/split "
+                         "tangential yes: strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same "
+                         "channel), units of a", strain, r_sim, r_ref)
+    draw_excluded(ax)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x_rel / a (flow direction)")
+    ax.set_ylabel("y_rel / a")
+    ax.set_title("M1, dx 0.2, box 20: fix lubricate/split without and with tangential yes", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    save_png(fig, os.path.join(results_dir(NAME), "tangential.png"))
+    lines += v.lines + gaps
+    write_report("tangential.txt", lines)
 
 
 def orbit_sensitivity(work):
