@@ -5,7 +5,9 @@
 # force along the motion and the torques of both disks (doc page, derivation);
 # (2) free disks kicked across their line of centres: the momentum of fluid +
 # disks is conserved with the spin taking part in the implicit sweeps, and 2
-# ranks give the run of 1 rank.
+# ranks give the run of 1 rank; with one sweep the step's kick spread over the
+# sweeps is the kick given first, so both give the same run (the spin solved in
+# the sweeps is given back whole, not added to a spin that had the kick already).
 set -eu
 top=$1 lmp=$2 inputs=$3 work=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
@@ -18,14 +20,19 @@ for run in "slide squeeze" "slide tangential" "free tangential"; do
 done
 mpirun --allow-run-as-root --oversubscribe -np 2 "$lmp" -in "$inputs/in.tangential-disks" -var data data.poly \
   -var mode free -var lub tangential -log log.free.np2 -screen none
+for kick in spread first; do
+  "$lmp" -in "$inputs/in.tangential-disks" -var data data.poly -var mode free -var lub tangential \
+    -var lubextra "sweeps 1 1 tol 0 kick $kick" -log log.one.$kick -screen none
+done
 /usr/bin/python3 - "$top/tools" <<'PY'
 import math
 import sys
 import numpy as np
 sys.path.insert(0, sys.argv[1])
 from sdpdtools.lammps import thermo_blocks
-squeeze, tangential, free, free2 = (thermo_blocks(open(f"log.{run}").read())[-1]
-                                    for run in ("slide.squeeze", "slide.tangential", "free.tangential", "free.np2"))
+squeeze, tangential, free, free2, spread, first = (
+    thermo_blocks(open(f"log.{run}").read())[-1]
+    for run in ("slide.squeeze", "slide.tangential", "free.tangential", "free.np2", "one.spread", "one.first"))
 # the impulse of the last step is taken at the positions of the step before
 gap, V, eta, a1, a2, sc = tangential["v_gap"][-2], 0.05, 1.0, 1.0, 1.5, 0.225
 R = a1 * a2 / (a1 + a2)
@@ -37,10 +44,12 @@ expect = {"v_F1y": -(2 * cs + 4 * cs * delta ** 2 / 2) * V,
 errs = {k: abs(tangential[k][-1] - squeeze[k][-1] - e) / abs(e) for k, e in expect.items()}
 drift = (max(np.max(np.abs(free[c] - free[c][0])) for c in ("v_px", "v_py"))
          / math.hypot(free["v_px"][0], free["v_py"][0]))
-ranks = max(np.max(np.abs(free[c] - free2[c])) / np.max(np.abs(free[c])) for c in ("v_gap", "v_T1", "v_T2"))
-ok = max(errs.values()) < 1e-4 and drift < 1e-12 and ranks < 1e-10
+def differ(one, other):
+    return max(np.max(np.abs(one[c] - other[c])) / np.max(np.abs(one[c])) for c in ("v_gap", "v_T1", "v_T2"))
+ranks, kicks = differ(free, free2), differ(spread, first)
+ok = max(errs.values()) < 1e-4 and drift < 1e-12 and ranks < 1e-10 and kicks < 1e-12
 print("tangential: extra force/torques " + ", ".join(
     f"{k[2:]} {tangential[k][-1] - squeeze[k][-1]:.8g} vs {e:.8g}" for k, e in expect.items())
     + f" (gap {gap:.4g}, worst rel. error {max(errs.values()):.2g}); free disks: momentum drift {drift:.2g}, "
-    f"2 ranks against 1 {ranks:.2g} ({'PASS' if ok else 'FAIL'})")
+    f"2 ranks against 1 {ranks:.2g}; one sweep, kick spread against first {kicks:.2g} ({'PASS' if ok else 'FAIL'})")
 PY

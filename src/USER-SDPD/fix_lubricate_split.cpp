@@ -407,11 +407,9 @@ void FixLubricateSplit::store_velocities()
   for (int ib = 0; ib < rigid->body_count(); ib++) {
     const int k = SOLID_DOF * ib;
     for (int d = 0; d < 3; d++) v[ib][d] = v_fine[k + d];
-    // fix rigid integrates the angular momentum and takes Omega from it
-    if (inv_mass[k + 3] > 0.0) {
-      const double a = rigid->radius_of(ib);
-      rigid->add_angular_impulse_z(ib, (v_fine[k + 3] - v_start[k + 3]) * rigid->inertia_z(ib) / a);
-    }
+    // the solved spin, absolute as V (v_start lacks the kick spread_kick took
+    // out); fix rigid integrates the angular momentum and takes Omega from it
+    if (inv_mass[k + 3] > 0.0) rigid->set_spin_z(ib, v_fine[k + 3] / rigid->radius_of(ib));
   }
 }
 

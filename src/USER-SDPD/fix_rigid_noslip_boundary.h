@@ -70,11 +70,11 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   double **body_force_flags() { return fflag; }
   double **body_torque() { return torque; }
   double **body_torque_flags() { return tflag; }
-  // spin about z (2D): Omega_z from the angular momentum, the moment of inertia
-  // about z, and an angular impulse about z
+  // spin about z (2D, planar bodies): Omega_z from the angular momentum, the
+  // moment of inertia about z, and Omega_z set (through the angular momentum)
   double spin_z(int ib) const;
   double inertia_z(int ib) const;
-  void add_angular_impulse_z(int ib, double dl) { angmom[ib][2] += dl; }
+  void set_spin_z(int ib, double w) { angmom[ib][2] = inertia_z(ib) * w; }
   double radius_of(int ib) const { return body_radius[ib]; }
   const double *body_radii() const { return body_radius.data(); }
   bool is_plane_wall(int ib) const { return is_wall[ib] != 0; }
