@@ -13,27 +13,37 @@ using SDPD::SqueezeResistance;
 namespace {
 const double PI = SqueezeResistance::pi;
 
-// 2D Reynolds lubrication: squeeze force per unit length and approach speed of
-// two circles (radii a1, a2; a2 <= 0: plane) at gap s, F/V = 24 eta int_0^X x^2/h^3 dx
-// with the exact gap h(x), integrated over |x| < X = min radius / 4
-double reynolds_2d(double eta, double a1, double a2, double s)
+// The exact gap between two circles (radii a1, a2; a2 <= 0: a plane) at
+// surface gap s, a distance x from their line of centres
+double gap_height(double a1, double a2, double s, double x)
 {
-  auto h = [&](double x) {
-    double g = s + a1 - std::sqrt(a1 * a1 - x * x);
-    if (a2 > 0.0) g += a2 - std::sqrt(a2 * a2 - x * x);
-    return g;
-  };
+  double g = s + a1 - std::sqrt(a1 * a1 - x * x);
+  if (a2 > 0.0) g += a2 - std::sqrt(a2 * a2 - x * x);
+  return g;
+}
+
+// int_0^X f(x) dx over the gap region, X = min radius / 4, in panels growing
+// geometrically from a twentieth of its width sqrt(s a1)
+template <class F> double gap_integral(F f, double a1, double a2, double s)
+{
   const GaussLegendre gl(40);
   const double xmax = 0.25 * (a2 > 0.0 ? std::min(a1, a2) : a1);
-  const double width = std::sqrt(s * a1);    // the scale of the gap region
-  double sum = 0.0, lo = 0.0, hi = 0.05 * width;
+  double sum = 0.0, lo = 0.0, hi = 0.05 * std::sqrt(s * a1);
   while (lo < xmax) {
     hi = std::min(hi, xmax);
-    sum += gl.integrate([&](double x) { return x * x / std::pow(h(x), 3); }, lo, hi);
+    sum += gl.integrate(f, lo, hi);
     lo = hi;
     hi *= 1.5;
   }
-  return 24.0 * eta * sum;
+  return sum;
+}
+
+// 2D Reynolds lubrication: squeeze force per unit length and approach speed of
+// two circles at gap s, F/V = 24 eta int_0^X x^2/h^3 dx with the exact gap h(x)
+double reynolds_2d(double eta, double a1, double a2, double s)
+{
+  return 24.0 * eta *
+      gap_integral([&](double x) { return x * x / std::pow(gap_height(a1, a2, s, x), 3); }, a1, a2, s);
 }
 
 // Brenner (1961): exact resistance of a sphere moving normal to a plane wall,
@@ -293,23 +303,8 @@ struct GapLoads {
 
 GapLoads reynolds_tangential_2d(double eta, double a1, double a2, double s, double ua, double ub)
 {
-  auto h = [&](double y) {
-    double g = s + a1 - std::sqrt(a1 * a1 - y * y);
-    if (a2 > 0.0) g += a2 - std::sqrt(a2 * a2 - y * y);
-    return g;
-  };
-  const GaussLegendre gl(40);
-  const double ymax = 0.25 * (a2 > 0.0 ? std::min(a1, a2) : a1);
-  auto integral = [&](auto f) {    // 2 int_0^Y f(y) dy, f even
-    double sum = 0.0, lo = 0.0, hi = 0.05 * std::sqrt(s * a1);
-    while (lo < ymax) {
-      hi = std::min(hi, ymax);
-      sum += gl.integrate(f, lo, hi);
-      lo = hi;
-      hi *= 1.5;
-    }
-    return 2.0 * sum;
-  };
+  auto h = [&](double y) { return gap_height(a1, a2, s, y); };
+  auto integral = [&](auto f) { return 2.0 * gap_integral(f, a1, a2, s); };    // over |y| < Y, f even
   const double mean = 0.5 * (ua + ub);
   const double q = mean * integral([&](double y) { return std::pow(h(y), -2); }) /
       integral([&](double y) { return std::pow(h(y), -3); });
