@@ -1,8 +1,9 @@
 """B4's shear half in 2D: two disks sliding past each other, SPH alone against
 the exact Stokes force on two non-rotating disks sliding past each other.
 
-fix lubricate/split corrects only the squeeze (method.md section 3: "shear and
-rotation are left to SPH (their divergence is logarithmic ...)"). That holds
+fix lubricate/split corrects only the squeeze by default (method.md section 3:
+"shear and rotation are left to SPH (their divergence is logarithmic ...)"),
+and with tangential yes (2D) also the sliding and pumping modes. The first holds
 in 3D (slide3d: SPH alone within 3.3 % of Jeffrey & Onishi down to r_c/4). In
 2D the sliding resistance of two cylinders diverges faster, as
 2 pi eta W (a/s)^(1/2) (the gap's Couette stress; stokes2d.slide_force, which
@@ -22,8 +23,17 @@ squeeze2d, where they lower the force by 7 % at s = 2 a); dx 0.1 in the 20 x
 
 Checks (validation.md B4, "SPH alone follows theory down to ... r_c/4
 (shear)"): the sliding force of SPH alone at dx 0.2 in the wide box within
-5 % of the exact one at s = 2 a ... r_c/4. Printed: the torque, the small box,
-dx 0.1. Cost: ~25 min on one core (dx 0.1 ~5 min a gap, the rest 0.5-2 min).
+5 % of the exact one at s = 2 a ... r_c/4; with fix lubricate/split
+tangential yes (s_c = r_c/2) the same within 5 % at r_c/4, 0.1 a and 0.05 a.
+Printed: the torque, the small box, dx 0.1. Cost: ~25 min on one core (dx 0.1
+~5 min a gap, the rest 0.5-2 min).
+
+Measured with tangential yes (session 38, results/): the corrected force at
+dx 0.2 is 1.011, 1.046, 1.086, 1.073 of the exact one at 0.3 a, r_c/4, 0.1 a,
+0.05 a, the torque 0.961, 1.031, 1.095, 1.078 (dx 0.1 at 0.1 a: 1.072, 1.096).
+It overshoots below r_c/4: SPH alone still gains 1.5-2 eta W between s_c and
+0.1 a, which the shift at s_c counts again, and no single s_c holds the
+whole window within 5 %.
 
 Measured (session 32, results/; 2 PASS / 3 FAIL): SPH alone at dx 0.2 is
 within 5 % of the exact sliding force at s = 2 and 1 a (+0.2 %, -3.8 %), then
