@@ -5,7 +5,7 @@ scaling: cost of the lubrication/repulsion stage against the number of solids
     lubricated neighbours, random body velocities, no fluid: only the stage's
     own wall time, output 8 of the fix, is used).
 dense: the M2 suspension at phi = 0.589 (48 disks, 16 x 16, walls, Couette):
-    share of the step spent in the stage; splitting at the fluid time step
+    share of the step spent in the stage (also with tangential yes); splitting at the fluid time step
     against fully explicit integration (lubricate/split explicit 1) at time step
     dt/N, N the smallest stable count found by doubling, for the same physical
     time; and in-step explicit sub-stepping of the lubrication alone.
@@ -158,6 +158,7 @@ def compare(work, out, name, data, strain, prefix, init):
     out(f"BENCH {name} splitting mean wall stress {sigma:.4g}, minimum gap at the end {gap:.3g} a "
         f"(explicit runs count as stable when they agree: stress 5 %, gap 20 %)")
     out(f"RATIO {name} lubrication stage share of the step: {100 * stage / loop:.1f} %")
+    tangential(work, out, name, data, strain, prefix, init)
     n, r = smallest_stable(work, data, strain, prefix + "explicit-dt",
                            lambda n: dict(mode="explicit", nsub=1, dtdiv=n, init=init), 512, split)
     if n is None:
@@ -173,6 +174,23 @@ def compare(work, out, name, data, strain, prefix, init):
         out(f"BENCH {name} in-step explicit sub-stepping smallest stable count: {n} count")
         out(f"RATIO {name} speed-up of splitting over in-step sub-stepping at {n} (wall time per strain "
             f"unit): {per_strain(r) / per_strain(split):.2f}")
+
+
+def tangential(work, out, name, data, strain, prefix, init):
+    """The splitting run of compare() with fix lubricate/split tangential yes:
+    three modes per lubricated pair (squeeze, sliding, pumping) and the disks'
+    spin in the sweeps."""
+    r = dense_run(work, data, prefix + "split-tangential", strain, init=init, tangential="yes")
+    if r is None:
+        out(f"BENCH {name} splitting with tangential yes: the run failed")
+        return
+    loop, stage, log, sigma, gap = r
+    out(f"BENCH {name} splitting with tangential yes np1 wall time for {strain} strain: {loop:.2f} s")
+    out(f"BENCH {name} splitting with tangential yes mean sweeps per step: {last_thermo(log, 'f_lub[1]'):.3g} "
+        f"count, Gauss-Seidel passes per sweep: {last_thermo(log, 'f_lub[9]'):.3g} count")
+    out(f"BENCH {name} splitting with tangential yes mean wall stress {sigma:.4g}, minimum gap at the end "
+        f"{gap:.3g} a")
+    out(f"RATIO {name} lubrication stage share of the step with tangential yes: {100 * stage / loop:.1f} %")
 
 
 def sweep_run(work, count, box, tol, strain=1.0, skip=0.5):

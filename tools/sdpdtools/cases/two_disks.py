@@ -518,21 +518,27 @@ def lubrication_off_study(work, committed=False):
     write_report("open_nolub.txt", lines)
 
 
+def tangential_run(work, name, kw):
+    """simulate() of one of full()'s runs (full_cases) with fix lubricate/split
+    tangential yes, in its own folder"""
+    return simulate(work, name.split("_")[0], **dict(kw, tag=kw.get("tag", "_box20") + "_tan1", tangential=1))
+
+
 def tangential_study(work, finished=None, committed=False):
-    """results/tangential.txt and .png, closed_tangential.dat, open_tangential.dat:
-    the 20-box closed and open starts at dx 0.2 with SETUP and fix
-    lubricate/split tangential yes (its 2D sliding and pumping correction;
-    ~25 min each on one core), beside the committed runs without it, each
-    against Stokes flow in the channel with full()'s checks and the smallest
-    gap. finished: {closed|open: centres.dat} of runs already made;
+    """results/tangential.txt and .png, NAME_tangential.dat: full()'s runs at
+    dx 0.2 and the 12-box one at dx 0.1 (full_cases without the ~5 h open
+    start at dx 0.1) with fix lubricate/split tangential yes, its 2D sliding
+    and pumping correction, beside the committed runs without it, each
+    against Stokes flow in its channel with full()'s checks. On one core
+    ~10-25 min each in the 20-box, ~7 / 27 min in the 12-box (dx 0.2 / 0.1),
+    ~50 min in the 40-box. finished: {name: centres.dat} of runs already made;
     committed: the tangential runs from their results .dat."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     finished = finished or {}
-    lines = ["# two_disks (M1): the 20-box closed and open starts, dx 0.2, SETUP, the case's rate, with fix "
-             "lubricate/split's squeeze correction only (the committed runs) and with tangential yes, against "
-             "Stokes flow in the same channel",
+    lines = ["# two_disks (M1): full()'s runs but the open start at dx 0.1, with fix lubricate/split's squeeze "
+             "correction only (the committed runs) and with tangential yes, against Stokes flow in the same channel",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
              "two_disks.tangential_study('W')\" (PYTHONPATH=tools; committed=True reports the committed "
              "trajectories again)"]
@@ -540,29 +546,28 @@ def tangential_study(work, finished=None, committed=False):
     v = Verdicts()
     gaps = []
     fig, ax = plt.subplots(figsize=(8.0, 6.0))
-    for start, (offset, nstrain) in TRAJECTORIES.items():
-        name = f"{start}_tangential"
-        runs = ((start, "squeeze only (committed)", read_committed(start)),
-                (name, "tangential yes", trajectory_of(
-                    start, finished, committed and name,
-                    lambda: simulate(work, start, offset, nstrain, tag="_box20_tan1", **SETUP, tangential=1))))
-        for key, label, (strain, r_sim) in runs:
-            r_ref = confined_reference(r_sim[0], strain, 20.0,
-                                       cache=os.path.join(work, f"confined_{start}_box20_to{strain[-1]:.0f}.dat"))
-            compare(v, f"{NAME} tangential", f"{start}, {label}", strain, r_sim, r_ref)
-            gaps.append(f"#   {start}, {label:<25} smallest gap {smallest_gap(r_sim):.3f} a")
-            ax.plot(r_sim.real, r_sim.imag, "o" if key == start else "s", ms=1.5, label=f"{start}: SDPD, {label}")
-        gaps.append(f"#   {start}, {'Stokes in the channel':<25} smallest gap {smallest_gap(r_ref):.3f} a")
-        ax.plot(r_ref.real, r_ref.imag, "k-", lw=1.0, label=f"{start}: Stokes in the channel")
-        # the last of runs: the tangential one
-        write_trajectory(name, f"20-box {start} start, dx 0.2, SETUP, the case's rate, fix lubricate/split "
-                         "tangential yes: strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same "
-                         "channel), units of a", strain, r_sim, r_ref)
+    for name, kw, label in full_cases(fine_open=False):
+        strain, r_sim = trajectory_of(name, finished, committed and f"{name}_tangential",
+                                      lambda: tangential_run(work, name, kw))
+        r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
+        for tag, (s_run, r_run) in (("squeeze only (committed)", read_committed(name)),
+                                    ("tangential yes", (strain, r_sim))):
+            compare(v, f"{NAME} tangential", f"{name}, {tag}", s_run, r_run, np.interp(
+                s_run, strain, r_ref.real) + 1j * np.interp(s_run, strain, r_ref.imag))
+        gaps.append(f"#   {name}: smallest gap {smallest_gap(read_committed(name)[1]):.3f} a (squeeze only), "
+                    f"{smallest_gap(r_sim):.3f} a (tangential yes), {smallest_gap(r_ref):.3f} a (Stokes in the "
+                    "channel)")
+        write_trajectory(f"{name}_tangential", f"{label}, SETUP, fix lubricate/split tangential yes: strain  "
+                         "x_rel y_rel (simulation)  x_rel y_rel (Stokes in the same channel), units of a",
+                         strain, r_sim, r_ref)
+        line, = ax.plot(r_sim.real, r_sim.imag, "o", ms=1.5, label=f"{name}: SDPD, tangential yes ({label})")
+        ax.plot(r_ref.real, r_ref.imag, "-", lw=1.0, color=line.get_color())
+    ax.plot([], [], "k-", label="Stokes in each run's channel")
     draw_excluded(ax)
     ax.set_aspect("equal")
     ax.set_xlabel("x_rel / a (flow direction)")
     ax.set_ylabel("y_rel / a")
-    ax.set_title("M1, dx 0.2, box 20: fix lubricate/split without and with tangential yes", fontsize=9)
+    ax.set_title("M1 with fix lubricate/split tangential yes", fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
     save_png(fig, os.path.join(results_dir(NAME), "tangential.png"))
     lines += v.lines + gaps
