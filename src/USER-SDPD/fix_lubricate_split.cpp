@@ -8,8 +8,10 @@
    2^m sweeps of dt/2^m, m chosen each step by comparing with 2^(m-1)
    sweeps; within a sweep (sub-step) the coupled pair equations are solved
    by repeated passes until every pair's relative velocity is converged on
-   the scale of its gap. A DLVO-type repulsion enters the body forces
-   (velocity Verlet).
+   the scale of its gap. With tangential yes (2D) each pair also resists
+   sliding and pumping (sdpd_lubrication.h), and the disks' spin takes part
+   in the sweeps. A DLVO-type repulsion enters the body forces (velocity
+   Verlet).
 
    fix rigid replicates all body data on every rank, so every rank does the
    same work on the same numbers and holds identical body velocities; no
