@@ -72,6 +72,16 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   0.22 a; x_rel -5.0 / -4.4 %, path 0.114 / 0.105 a). At dx 0.1 (20-box,
   session 36) it crosses at strain 5.32 (+6.0 %) and x_rel -1.9 %, path
   0.043 a: the late turn of dx 0.2 converges with resolution.
+- fix lubricate/split tangential yes (session 38, tangential_study and a
+  deep_start_study run; results/tangential.txt): the 2D sliding correction
+  that slide2d called for. The deep start passes all three checks at dx 0.2
+  (crossing strain 4.94 against 5.02), the open start both (+4.4 %, path
+  0.097 a), the 40-box closed start crosses on time (x_rel -1.5 %, strain
+  +2.7 %) but then runs inside Stokes' orbit (path 0.54 a); the 20-box
+  closed start crosses early (strain -25 %), and the 12-box at dx 0.1 is
+  worse than without (+7.1 %, path 0.29 a). With the squeeze's shift at s_c
+  the correction couples the pair 5-9 % too strongly below r_c/4 (slide2d),
+  which long near-contact passages show. The case's checks stay without it.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
@@ -524,7 +534,7 @@ def tangential_run(work, name, kw):
     return simulate(work, name.split("_")[0], **dict(kw, tag=kw.get("tag", "_box20") + "_tan1", tangential=1))
 
 
-def tangential_study(work, finished=None, committed=False):
+def tangential_study(work, finished=None, committed=False, names=None):
     """results/tangential.txt and .png, NAME_tangential.dat: full()'s runs at
     dx 0.2 and the 12-box one at dx 0.1 (full_cases without the ~5 h open
     start at dx 0.1) with fix lubricate/split tangential yes, its 2D sliding
@@ -532,7 +542,8 @@ def tangential_study(work, finished=None, committed=False):
     against Stokes flow in its channel with full()'s checks. On one core
     ~10-25 min each in the 20-box, ~7 / 27 min in the 12-box (dx 0.2 / 0.1),
     ~50 min in the 40-box. finished: {name: centres.dat} of runs already made;
-    committed: the tangential runs from their results .dat."""
+    committed: the tangential runs from their results .dat; names: only these
+    of the runs."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -547,6 +558,8 @@ def tangential_study(work, finished=None, committed=False):
     gaps = []
     fig, ax = plt.subplots(figsize=(8.0, 6.0))
     for name, kw, label in full_cases(fine_open=False):
+        if names is not None and name not in names:
+            continue
         strain, r_sim = trajectory_of(name, finished, committed and f"{name}_tangential",
                                       lambda: tangential_run(work, name, kw))
         r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
