@@ -296,7 +296,7 @@ void FixLubricateSplit::find_pairs()
       error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g}) at step {}", STYLE,
                  rigid->body_id(a), rigid->body_id(b), gap, update->ntimestep);
     min_gap = MIN(min_gap, gap);
-    pairs.push_back(NearPair{a, b, {e[0], e[1], e[2]}, gap, 0.0});
+    pairs.push_back(NearPair{a, b, {e[0], e[1], e[2]}, gap});
   };
 
   // solid-wall
@@ -338,20 +338,11 @@ void FixLubricateSplit::velocity_stage()
   // the positions are those of the last body_forces() (end of the previous
   // step, or setup): reuse its pairs
   if (search_step != update->ntimestep - 1) find_pairs();
-  lubricated.clear();
-  for (const auto &p : pairs)
-    if (p.gap < sc_used) {
-      NearPair q = p;
-      const double rb = rigid->is_plane_wall(p.b) ? -1.0 : rigid->radius_of(p.b);
-      q.c = SqueezeResistance::correction(dim, eta_used, rigid->radius_of(p.a), rb, p.gap, sc_used);
-      lubricated.push_back(q);
-    }
-  n_lubricated = (int) lubricated.size();
+  collect_modes();
   last_sweeps = 0;
   last_residual = 0.0;
-  if (lubricated.empty()) return;
+  if (modes.empty()) return;
 
-  collect_modes();
   load_velocities();
   spread_kick();
 
@@ -371,18 +362,23 @@ void FixLubricateSplit::velocity_stage()
   for (size_t k = 0; k < j_fine.size(); k++) prescribed_force[k] = j_fine[k] / dt;
 }
 
-// the squeeze of every lubricated pair, and with tangential yes its sliding
-// and pumping modes (TangentialResistance, shifted by their values at s_c)
+// the pairs with gap < s_c (counted in n_lubricated): the squeeze of each,
+// and with tangential yes its sliding and pumping modes (TangentialResistance),
+// all shifted by their values at s_c
 void FixLubricateSplit::collect_modes()
 {
   modes.clear();
+  n_lubricated = 0;
   const double dt = update->dt;
-  for (const auto &p : lubricated) {
+  for (const auto &p : pairs) {
+    if (p.gap >= sc_used) continue;
+    n_lubricated++;
     const double allowed = gap_tol * p.gap / dt;
-    modes.push_back(ModeTerm{SDPD::squeeze_mode(p.a, p.b, p.e), p.c, allowed});
-    if (!tangential) continue;
     const bool wall = rigid->is_plane_wall(p.b);
     const double ra = rigid->radius_of(p.a), rb = wall ? -1.0 : rigid->radius_of(p.b);
+    const double squeeze = SqueezeResistance::correction(dim, eta_used, ra, rb, p.gap, sc_used);
+    modes.push_back(ModeTerm{SDPD::squeeze_mode(p.a, p.b, p.e), squeeze, allowed});
+    if (!tangential) continue;
     const double slide = TangentialResistance::sliding_correction(eta_used, ra, rb, p.gap, sc_used);
     const double pump = TangentialResistance::pumping_correction(eta_used, ra, rb, p.gap, sc_used);
     modes.push_back(ModeTerm{SDPD::sliding_mode(p.a, p.b, p.e, wall), slide, allowed});
@@ -650,7 +646,7 @@ void FixLubricateSplit::restart(char *buf)
 
 double FixLubricateSplit::memory_usage()
 {
-  return (double) ((pairs.capacity() + lubricated.capacity()) * sizeof(NearPair)) +
+  return (double) (pairs.capacity() * sizeof(NearPair)) +
       (double) (modes.capacity() * sizeof(ModeTerm)) +
       (double) (10 * v_start.size() + explicit_impulse.capacity() + held.capacity()) * sizeof(double);
 }

@@ -42,7 +42,6 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
     int a, b;
     double e[3];
     double gap;
-    double c;    // lubrication correction coefficient C(gap) - C(s_c)
   };
 
   // one resisted mode of a lubricated pair (the squeeze, and in 2D with
@@ -84,8 +83,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
 
   int sweep_exp;    // current m: 2^m sweeps
   std::vector<NearPair> pairs;         // within the search range (last find_pairs)
-  std::vector<NearPair> lubricated;    // gap < s_c, with their coefficients
-  std::vector<ModeTerm> modes;         // the resisted modes of the lubricated pairs
+  std::vector<ModeTerm> modes;         // the resisted modes of the pairs with gap < s_c
   bigint search_step = -1;             // step of the last find_pairs
   // SOLID_DOF per body: generalized velocities, the generalized impulses on
   // prescribed entries, and the lubrication force (and torque/a) on them

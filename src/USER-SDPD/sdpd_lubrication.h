@@ -12,6 +12,13 @@
 
 namespace SDPD {
 
+// A resistance c(s) shifted by its value at s_c below s_c, so the part SPH
+// resolves is not counted twice; zero at and beyond s_c
+template <class Resistance> double shifted_below(double s, double sc, Resistance c)
+{
+  return s >= sc ? 0.0 : c(s) - c(sc);
+}
+
 // Squeeze resistance C(s) >= 0 of two solids at surface gap s: the force on
 // solid a is F_a = -C(s) ((V_a - V_b).e) e, e the unit vector from b to a.
 // A radius a2 <= 0 means b is a plane wall.
@@ -51,12 +58,10 @@ struct SqueezeResistance {
     return dim == 2 ? disks(eta, a1, a2, s) : spheres(eta, a1, a2, s);
   }
 
-  // the correction C(s) - C(s_c) below s_c, so the part SPH resolves is not
-  // counted twice; zero at and beyond s_c
+  // the correction C(s) - C(s_c) below s_c (shifted_below)
   static double correction(int dim, double eta, double a1, double a2, double s, double sc)
   {
-    if (s >= sc) return 0.0;
-    return of(dim, eta, a1, a2, s) - of(dim, eta, a1, a2, sc);
+    return shifted_below(s, sc, [&](double gap) { return of(dim, eta, a1, a2, gap); });
   }
 };
 
@@ -90,14 +95,14 @@ struct TangentialResistance {
   }
   static double sliding(double eta, double a1, double a2, double s) { return pi * eta * root(a1, a2, s); }
   static double pumping(double eta, double a1, double a2, double s) { return 4.0 * sliding(eta, a1, a2, s); }
-  // C(s) - C(s_c) below s_c, zero beyond, as the squeeze's
+  // C(s) - C(s_c) below s_c (shifted_below), as the squeeze's
   static double sliding_correction(double eta, double a1, double a2, double s, double sc)
   {
-    return s >= sc ? 0.0 : sliding(eta, a1, a2, s) - sliding(eta, a1, a2, sc);
+    return shifted_below(s, sc, [&](double gap) { return sliding(eta, a1, a2, gap); });
   }
   static double pumping_correction(double eta, double a1, double a2, double s, double sc)
   {
-    return s >= sc ? 0.0 : pumping(eta, a1, a2, s) - pumping(eta, a1, a2, sc);
+    return shifted_below(s, sc, [&](double gap) { return pumping(eta, a1, a2, gap); });
   }
 };
 
