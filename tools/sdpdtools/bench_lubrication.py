@@ -150,15 +150,14 @@ def compare(work, out, name, data, strain, prefix, init):
     split = dense_run(work, data, prefix + "split", strain, init=init)
     if split is None:
         raise RuntimeError("the splitting run failed")
-    loop, stage, log, sigma, gap = split
-    steps = int(re.findall(r"for (\d+) steps", log)[-1])
-    out(f"BENCH {name} splitting np1 wall time for {strain} strain: {loop:.2f} s ({steps} steps)")
-    out(f"BENCH {name} splitting mean sweeps per step: {last_thermo(log, 'f_lub[1]'):.3g} count")
-    out(f"BENCH {name} splitting mean Gauss-Seidel passes per sweep: {last_thermo(log, 'f_lub[9]'):.3g} count")
-    out(f"BENCH {name} splitting mean wall stress {sigma:.4g}, minimum gap at the end {gap:.3g} a "
-        f"(explicit runs count as stable when they agree: stress 5 %, gap 20 %)")
-    out(f"RATIO {name} lubrication stage share of the step: {100 * stage / loop:.1f} %")
-    tangential(work, out, name, data, strain, prefix, init)
+    report_split(out, name, split, strain, "", " (explicit runs count as stable when they agree: stress 5 %, gap 20 %)")
+    # the same with the 2D sliding and pumping correction: three modes per
+    # lubricated pair and the disks' spin in the sweeps
+    tangential = dense_run(work, data, prefix + "split-tangential", strain, init=init, tangential="yes")
+    if tangential is None:
+        out(f"BENCH {name} splitting with tangential yes: the run failed")
+    else:
+        report_split(out, name, tangential, strain, " with tangential yes")
     n, r = smallest_stable(work, data, strain, prefix + "explicit-dt",
                            lambda n: dict(mode="explicit", nsub=1, dtdiv=n, init=init), 512, split)
     if n is None:
@@ -176,21 +175,17 @@ def compare(work, out, name, data, strain, prefix, init):
             f"unit): {per_strain(r) / per_strain(split):.2f}")
 
 
-def tangential(work, out, name, data, strain, prefix, init):
-    """The splitting run of compare() with fix lubricate/split tangential yes:
-    three modes per lubricated pair (squeeze, sliding, pumping) and the disks'
-    spin in the sweeps."""
-    r = dense_run(work, data, prefix + "split-tangential", strain, init=init, tangential="yes")
-    if r is None:
-        out(f"BENCH {name} splitting with tangential yes: the run failed")
-        return
-    loop, stage, log, sigma, gap = r
-    out(f"BENCH {name} splitting with tangential yes np1 wall time for {strain} strain: {loop:.2f} s")
-    out(f"BENCH {name} splitting with tangential yes mean sweeps per step: {last_thermo(log, 'f_lub[1]'):.3g} "
-        f"count, Gauss-Seidel passes per sweep: {last_thermo(log, 'f_lub[9]'):.3g} count")
-    out(f"BENCH {name} splitting with tangential yes mean wall stress {sigma:.4g}, minimum gap at the end "
-        f"{gap:.3g} a")
-    out(f"RATIO {name} lubrication stage share of the step with tangential yes: {100 * stage / loop:.1f} %")
+def report_split(out, name, result, strain, variant, stress_note=""):
+    """The lines of one splitting run of compare() (variant: "" or " with ...")"""
+    loop, stage, log, sigma, gap = result
+    steps = int(re.findall(r"for (\d+) steps", log)[-1])
+    out(f"BENCH {name} splitting{variant} np1 wall time for {strain} strain: {loop:.2f} s ({steps} steps)")
+    out(f"BENCH {name} splitting{variant} mean sweeps per step: {last_thermo(log, 'f_lub[1]'):.3g} count")
+    out(f"BENCH {name} splitting{variant} mean Gauss-Seidel passes per sweep: {last_thermo(log, 'f_lub[9]'):.3g} "
+        "count")
+    out(f"BENCH {name} splitting{variant} mean wall stress {sigma:.4g}, minimum gap at the end {gap:.3g} a"
+        + stress_note)
+    out(f"RATIO {name} lubrication stage share of the step{variant}: {100 * stage / loop:.1f} %")
 
 
 def sweep_run(work, count, box, tol, strain=1.0, skip=0.5):
