@@ -146,13 +146,11 @@ def full(work, v):
         if s in corrected and s <= CHECK_DOWN_TO + 1e-12:
             v.check(NAME, corrected[s][0], F, 5.0, what=f"sliding force/(eta W) at s = {what}, SPH + lubricate/split "
                     "tangential yes (s_c = r_c/2), dx 0.2, box 40x28, vs exact 2D Stokes (unbounded)")
-        extra = (f"; dx 0.1, box 20x14: force {fine[s][0] / F:.3f}, torque {fine[s][1] / T:.3f}" if s in fine else "")
-        extra += (f"; beta_max {CAP:g}, dx 0.2, box 20x14: force {capped[s][0] / F:.3f}, torque {capped[s][1] / T:.3f}"
-                  if s in capped else "")
-        extra += (f"; tangential yes, dx 0.2, box 40x28: force {corrected[s][0] / F:.3f}, torque "
-                  f"{corrected[s][1] / T:.3f}" if s in corrected else "")
-        extra += (f"; tangential yes, dx 0.1, box 20x14: force {corrected_fine[s][0] / F:.3f}, torque "
-                  f"{corrected_fine[s][1] / T:.3f}" if s in corrected_fine else "")
+        variants = (("dx 0.1, box 20x14", fine), (f"beta_max {CAP:g}, dx 0.2, box 20x14", capped),
+                    ("tangential yes, dx 0.2, box 40x28", corrected),
+                    ("tangential yes, dx 0.1, box 20x14", corrected_fine))
+        extra = "".join(f"; {label}: force {runs[s][0] / F:.3f}, torque {runs[s][1] / T:.3f}"
+                        for label, runs in variants if s in runs)
         print(f"{NAME} s = {s:g} a: exact force {F:.4f}, torque {T:.4f}; SPH alone / exact, dx 0.2: box 40x28 force "
               f"{lam / F:.3f}, torque {tq / T:.3f}; box 20x14 force {small[s][0] / F:.3f}, torque "
               f"{small[s][1] / T:.3f}{extra} (information)", flush=True)

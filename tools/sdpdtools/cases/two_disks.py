@@ -563,11 +563,11 @@ def tangential_study(work, finished=None, committed=False, names=None):
         strain, r_sim = trajectory_of(name, finished, committed and f"{name}_tangential",
                                       lambda: tangential_run(work, name, kw))
         r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
-        for tag, (s_run, r_run) in (("squeeze only (committed)", read_committed(name)),
-                                    ("tangential yes", (strain, r_sim))):
+        squeeze_only = read_committed(name)
+        for tag, (s_run, r_run) in (("squeeze only (committed)", squeeze_only), ("tangential yes", (strain, r_sim))):
             compare(v, f"{NAME} tangential", f"{name}, {tag}", s_run, r_run, np.interp(
                 s_run, strain, r_ref.real) + 1j * np.interp(s_run, strain, r_ref.imag))
-        gaps.append(f"#   {name}: smallest gap {smallest_gap(read_committed(name)[1]):.3f} a (squeeze only), "
+        gaps.append(f"#   {name}: smallest gap {smallest_gap(squeeze_only[1]):.3f} a (squeeze only), "
                     f"{smallest_gap(r_sim):.3f} a (tangential yes), {smallest_gap(r_ref):.3f} a (Stokes in the "
                     "channel)")
         write_trajectory(f"{name}_tangential", f"{label}, SETUP, fix lubricate/split tangential yes: strain  "
