@@ -8,11 +8,12 @@ top=$1 lmp=$2 inputs=$3 work=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$top/tools/build_suspension" --dim 2 --box 10 8 --dx 0.1 --rc 0.45 --at 3 4 --at 5.6 4 \
   --radii 1.0 1.5 -o data.poly > /dev/null
-for run in "fixed no" "fixed yes" "free yes"; do
-  set -- $run
-  "$lmp" -in "$inputs/in.polydisperse" -var data data.poly -var mode $1 -var lub $2 \
-    -log log.$1.$2 -screen none
-done
+# held: approaching at -+V along the line of centres; free: kicked, with a sideways part
+disks() { log=$1; shift; "$lmp" -in "$inputs/in.unequal-disks" -var data data.poly -var nsteps 200 \
+  -var vx1 0.05 -var vx2 -0.05 "$@" -log "$log" -screen none; }
+disks log.fixed.no -var held yes -var withlub no
+disks log.fixed.yes -var held yes
+disks log.free.yes -var held no -var vy2 0.02
 /usr/bin/python3 - "$top/tools" <<'PY'
 import math
 import sys
@@ -26,7 +27,7 @@ R = a1 * a2 / (a1 + a2)
 C = lambda s: 0.5 * eta * (3 * math.pi * math.sqrt(2) / 4 * (4 * R / s) ** 1.5 +
                            231 * math.pi * math.sqrt(2) / 80 * (4 * R / s) ** 0.5)
 expect = -(C(gap) - C(sc)) * 2 * V           # on disk 1, approaching at relative speed 2V
-extra = yes["v_F1"][-1] - no["v_F1"][-1]
+extra = yes["v_F1x"][-1] - no["v_F1x"][-1]
 err = abs(extra - expect) / abs(expect)
 drift = (max(np.max(np.abs(free[c] - free[c][0])) for c in ("v_px", "v_py"))
          / math.hypot(free["v_px"][0], free["v_py"][0]))

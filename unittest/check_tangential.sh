@@ -13,16 +13,17 @@ top=$1 lmp=$2 inputs=$3 work=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$top/tools/build_suspension" --dim 2 --box 10 8 --dx 0.1 --rc 0.45 --at 3 4 --at 5.6 4 \
   --radii 1.0 1.5 -o data.poly > /dev/null
-for run in "slide squeeze" "slide tangential" "free tangential"; do
-  set -- $run
-  "$lmp" -in "$inputs/in.tangential-disks" -var data data.poly -var mode $1 -var lub $2 \
-    -log log.$1.$2 -screen none
-done
-mpirun --allow-run-as-root --oversubscribe -np 2 "$lmp" -in "$inputs/in.tangential-disks" -var data data.poly \
-  -var mode free -var lub tangential -log log.free.np2 -screen none
+# slide: held, sliding past each other at +-V along y; free: kicked across the line of centres too
+launch=""    # or an MPI launcher
+disks() { log=$1; shift; $launch "$lmp" -in "$inputs/in.unequal-disks" -var data data.poly -var vy1 0.05 \
+  -var vy2 -0.05 "$@" -log "$log" -screen none; }
+disks log.slide.squeeze -var held yes
+disks log.slide.tangential -var held yes -var lub "tangential yes"
+disks log.free.tangential -var held no -var lub "tangential yes" -var vx1 0.01
+launch="mpirun --allow-run-as-root --oversubscribe -np 2" disks log.free.np2 -var held no -var lub "tangential yes" \
+  -var vx1 0.01
 for kick in spread first; do
-  "$lmp" -in "$inputs/in.tangential-disks" -var data data.poly -var mode free -var lub tangential \
-    -var lubextra "sweeps 1 1 tol 0 kick $kick" -log log.one.$kick -screen none
+  disks log.one.$kick -var held no -var lub "tangential yes sweeps 1 1 tol 0 kick $kick" -var vx1 0.01
 done
 /usr/bin/python3 - "$top/tools" <<'PY'
 import math
