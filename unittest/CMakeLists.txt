@@ -212,6 +212,12 @@ sdpd_lub_test(repulsion "solids repulsion -1 auto"
 sdpd_lub_test(gap_tol "solids gap_tol 0" "ERROR: Fix lubricate/split: gap_tol must be > 0, got 0")
 sdpd_lub_test(passes "solids passes 0" "ERROR: Fix lubricate/split: passes must be >= 1, got 0")
 sdpd_lub_test(kick "solids kick late" "ERROR: Fix lubricate/split: kick must be spread or first, got late")
+sdpd_lub_test(sc_tangential "solids tangential yes sc_tangential 0"
+  "ERROR: Fix lubricate/split: sc_tangential must be > 0, got 0")
+sdpd_lub_test(sc_tangential-cut "solids tangential yes sc_tangential 1.2"
+  "ERROR: Fix lubricate/split: sc_tangential 1.2 is beyond the pair cutoff 0.9")
+sdpd_lub_test(sc_tangential-alone "solids sc_tangential 0.3"
+  "ERROR: Fix lubricate/split: sc_tangential 0.3 needs tangential yes")
 # the rigid fix's own setup checks on disks (cell list of the centres)
 sdpd_lub_test(rigid-overlap "solids"
   "ERROR: Fix rigid/noslip-boundary: solids 1 and 2 overlap \\(gap -0.1\\)"

@@ -54,6 +54,11 @@ const char cite_split[] =
     " journal = {Comput.\\ Phys.\\ Commun.}, year = 2014, volume = 185, pages = {53--62}\n}\n\n";
 const char *const STYLE = "lubricate/split";
 enum { NVECTOR = 10 };
+// default sc_tangential / s_c: SPH alone already lags the 2D sliding force
+// above s_c (0.87 of it at 0.3 a, dx 0.2), so a shift at s_c counts the part
+// it still gains below s_c twice; 0.8 s_c holds slide2d's force within 4 %
+// from r_c/4 to 0.05 a at dx 0.2 and 0.5 % at 0.1 a at dx 0.1
+constexpr double TANGENTIAL_SC_FRACTION = 0.8;
 
 int exponent_of(LAMMPS *lmp, const char *word, const char *what)
 {
@@ -73,8 +78,8 @@ int exponent_of(LAMMPS *lmp, const char *word, const char *what)
 FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rigid(nullptr), dim(domain->dimension), sc(-1.0), eta(-1.0), f0(0.0),
     rep_length(-1.0), rep_cut_factor(5.0), tol(1e-3), exp_first(1), exp_max(12),
-    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), kick_first(false), tangential(false), eta_used(0.0),
-    sc_used(0.0), tau_inv(0.0), rep_cut(0.0),
+    explicit_substeps(0), gap_tol(1e-6), pass_max(1000), kick_first(false), tangential(false),
+    sc_tangential(-1.0), eta_used(0.0), sc_used(0.0), sct_used(0.0), tau_inv(0.0), rep_cut(0.0),
     radius_max(0.0), sweep_exp(1), steps(0), sweeps_total(0), steps_at_max(0), last_sweeps(0),
     n_lubricated(0), n_repelling(0), last_residual(0.0),
     min_gap(0.0), stage_time(0.0), warned_max(false), substeps_total(0), passes_total(0),
@@ -156,6 +161,12 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix {}: tangential yes is for 2D disks (in 3D the shear resistance diverges "
                    "only logarithmically and SPH carries it)", STYLE);
       iarg += 2;
+    } else if (kw == "sc_tangential") {
+      need(2, "sc_tangential");
+      sc_tangential = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (sc_tangential <= 0.0)
+        error->all(FLERR, "Fix {}: sc_tangential must be > 0, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
     } else if (kw == "explicit") {
       need(2, "explicit");
       explicit_substeps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -229,6 +240,11 @@ void FixLubricateSplit::init()
   if (sc_used <= 0.0) error->all(FLERR, "Fix {}: no pair cutoff to take s_c from: give sc", STYLE);
   if (rc > 0.0 && sc_used > rc)
     error->all(FLERR, "Fix {}: sc {} is beyond the pair cutoff {}", STYLE, sc_used, rc);
+  if (sc_tangential > 0.0 && !tangential)
+    error->all(FLERR, "Fix {}: sc_tangential {} needs tangential yes", STYLE, sc_tangential);
+  sct_used = sc_tangential > 0.0 ? sc_tangential : TANGENTIAL_SC_FRACTION * sc_used;
+  if (rc > 0.0 && sct_used > rc)
+    error->all(FLERR, "Fix {}: sc_tangential {} is beyond the pair cutoff {}", STYLE, sct_used, rc);
 
   // bodies: which take part, inverse masses, radii
   const int nbody = rigid->body_count();
@@ -261,7 +277,7 @@ void FixLubricateSplit::init()
   rep_cut = (f0 > 0.0 && tau_inv > 0.0) ? rep_cut_factor * tau_inv : 0.0;
 
   // pairs are found by minimum image: the range must stay below half the box
-  const double reach = 2.0 * radius_max + MAX(sc_used, rep_cut);
+  const double reach = 2.0 * radius_max + MAX(lubrication_range(), rep_cut);
   for (int d = 0; d < dim; d++)
     if (domain->periodicity[d] && reach >= 0.5 * domain->prd[d])
       error->all(FLERR, "Fix {}: two radii plus the interaction range ({}) exceed half the periodic "
@@ -279,13 +295,13 @@ void FixLubricateSplit::init()
 
 /* ----------------------------------------------------------------------
    pairs of active solids (and solid-wall pairs) with gap below the search
-   range max(s_c, repulsion range), at the current body positions, in an order
+   range max(lubrication range, repulsion range), at the current body positions, in an order
    that depends only on the body data (identical on every rank)
 ------------------------------------------------------------------------- */
 
 void FixLubricateSplit::find_pairs()
 {
-  const double range = MAX(sc_used, rep_cut);
+  const double range = MAX(lubrication_range(), rep_cut);
   pairs.clear();
   min_gap = range;
   const int nbody = rigid->body_count();
@@ -362,25 +378,33 @@ void FixLubricateSplit::velocity_stage()
   for (size_t k = 0; k < j_fine.size(); k++) prescribed_force[k] = j_fine[k] / dt;
 }
 
-// the pairs with gap < s_c (counted in n_lubricated): the squeeze of each,
-// and with tangential yes its sliding and pumping modes (TangentialResistance),
-// all shifted by their values at s_c
+double FixLubricateSplit::lubrication_range() const
+{
+  return tangential ? MAX(sc_used, sct_used) : sc_used;
+}
+
+// the pairs with gap below the lubrication range (counted in n_lubricated):
+// the squeeze of each below s_c, and with tangential yes its sliding and
+// pumping modes (TangentialResistance) below sc_tangential, each shifted by
+// its value at its cutoff
 void FixLubricateSplit::collect_modes()
 {
   modes.clear();
   n_lubricated = 0;
   const double dt = update->dt;
   for (const auto &p : pairs) {
-    if (p.gap >= sc_used) continue;
+    if (p.gap >= lubrication_range()) continue;
     n_lubricated++;
     const double allowed = gap_tol * p.gap / dt;
     const bool wall = rigid->is_plane_wall(p.b);
     const double ra = rigid->radius_of(p.a), rb = wall ? -1.0 : rigid->radius_of(p.b);
-    const double squeeze = SqueezeResistance::correction(dim, eta_used, ra, rb, p.gap, sc_used);
-    modes.push_back(ModeTerm{SDPD::squeeze_mode(p.a, p.b, p.e), squeeze, allowed});
-    if (!tangential) continue;
-    const double slide = TangentialResistance::sliding_correction(eta_used, ra, rb, p.gap, sc_used);
-    const double pump = TangentialResistance::pumping_correction(eta_used, ra, rb, p.gap, sc_used);
+    if (p.gap < sc_used) {
+      const double squeeze = SqueezeResistance::correction(dim, eta_used, ra, rb, p.gap, sc_used);
+      modes.push_back(ModeTerm{SDPD::squeeze_mode(p.a, p.b, p.e), squeeze, allowed});
+    }
+    if (!tangential || p.gap >= sct_used) continue;
+    const double slide = TangentialResistance::sliding_correction(eta_used, ra, rb, p.gap, sct_used);
+    const double pump = TangentialResistance::pumping_correction(eta_used, ra, rb, p.gap, sct_used);
     modes.push_back(ModeTerm{SDPD::sliding_mode(p.a, p.b, p.e, wall), slide, allowed});
     modes.push_back(ModeTerm{SDPD::pumping_mode(p.a, p.b, p.e, ra, rb), pump, allowed});
   }

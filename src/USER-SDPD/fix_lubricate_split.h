@@ -69,9 +69,11 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   int pass_max;              // at most this many passes per sweep
   bool kick_first;           // the step's body-force kick before the sweeps (else one part per sweep)
   bool tangential;           // 2D: also correct the sliding and pumping modes (with the disks' spin)
+  double sc_tangential;      // their cutoff gap (< 0: TANGENTIAL_SC_FRACTION of s_c)
 
   // values in use, from the settings or the pair style (init())
-  double eta_used, sc_used, tau_inv;
+  double eta_used, sc_used, sct_used, tau_inv;
+  double lubrication_range() const;    // the largest gap any mode is corrected at
 
   // per body, refreshed in init()
   std::vector<int> active;            // body takes part (has atoms in the fix group)
