@@ -9,8 +9,8 @@
    sweeps; within a sweep (sub-step) the coupled pair equations are solved
    by repeated passes until every pair's relative velocity is converged on
    the scale of its gap. With tangential yes (2D) each pair also resists
-   sliding and pumping (sdpd_lubrication.h), and the disks' spin takes part
-   in the sweeps. A DLVO-type repulsion enters the body forces (velocity
+   sliding and pumping below sc_tangential (sdpd_lubrication.h), and the
+   disks' spin takes part in the sweeps. A DLVO-type repulsion enters the body forces (velocity
    Verlet).
 
    fix rigid replicates all body data on every rank, so every rank does the
