@@ -72,16 +72,19 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   0.22 a; x_rel -5.0 / -4.4 %, path 0.114 / 0.105 a). At dx 0.1 (20-box,
   session 36) it crosses at strain 5.32 (+6.0 %) and x_rel -1.9 %, path
   0.043 a: the late turn of dx 0.2 converges with resolution.
-- fix lubricate/split tangential yes (session 38, tangential_study and a
+- fix lubricate/split tangential yes (sessions 38-39, tangential_study and a
   deep_start_study run; results/tangential.txt): the 2D sliding correction
-  that slide2d called for. The deep start passes all three checks at dx 0.2
-  (crossing strain 4.94 against 5.02), the open start both (+4.4 %, path
-  0.097 a), the 40-box closed start crosses on time (x_rel -1.5 %, strain
-  +2.7 %) but then runs inside Stokes' orbit (path 0.54 a); the 20-box
-  closed start crosses early (strain -25 %), and the 12-box at dx 0.1 is
-  worse than without (+7.1 %, path 0.29 a). With the squeeze's shift at s_c
-  the correction couples the pair 5-9 % too strongly below r_c/4 (slide2d),
-  which long near-contact passages show. The case's checks stay without it.
+  that slide2d called for. Shifted at s_c (session 38) it coupled the pair
+  5-9 % too strongly below r_c/4 (slide2d); with its default since session
+  39, sc_tangential 0.8 s_c (slide2d within 4 %), at dx 0.2: the deep start
+  passes all three checks (strain 5.03 against 5.02), so does the 40-box
+  closed start (path 0.098 a, x_rel +0.8 %, strain +3.1 %; shifted at s_c it
+  ran 0.54 a inside Stokes' orbit), the 12-box path is within 0.09 a (final
+  y_rel -10.5 %); the 20-box closed start stays open (path 0.126 a; squeeze
+  only 0.357 a) and the open start ends 9.8 % high (squeeze only +7.0 %,
+  shifted at s_c +4.4 %: not monotonic in the coupling). At dx 0.1 (12-box)
+  y_rel is +3.8 % but the path 0.285 a (squeeze only 0.141 a). The case's
+  checks stay squeeze only, the published scheme (method.md 3).
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
@@ -549,7 +552,8 @@ def tangential_study(work, finished=None, committed=False, names=None):
     import matplotlib.pyplot as plt
     finished = finished or {}
     lines = ["# two_disks (M1): full()'s runs but the open start at dx 0.1, with fix lubricate/split's squeeze "
-             "correction only (the committed runs) and with tangential yes, against Stokes flow in the same channel",
+             "correction only (the committed runs) and with tangential yes (its default sc_tangential 0.8 s_c), "
+             "against Stokes flow in the same channel",
              "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import two_disks; "
              "two_disks.tangential_study('W')\" (PYTHONPATH=tools; committed=True reports the committed "
              "trajectories again)"]
