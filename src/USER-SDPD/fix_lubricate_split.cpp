@@ -10,8 +10,8 @@
    by repeated passes until every pair's relative velocity is converged on
    the scale of its gap. With tangential yes (2D) each pair also resists
    sliding and pumping below sc_tangential (sdpd_lubrication.h), and the
-   disks' spin takes part in the sweeps. A DLVO-type repulsion enters the body forces (velocity
-   Verlet).
+   disks' spin takes part in the sweeps. A DLVO-type repulsion enters the
+   body forces (velocity Verlet).
 
    fix rigid replicates all body data on every rank, so every rank does the
    same work on the same numbers and holds identical body velocities; no
@@ -295,8 +295,9 @@ void FixLubricateSplit::init()
 
 /* ----------------------------------------------------------------------
    pairs of active solids (and solid-wall pairs) with gap below the search
-   range max(lubrication range, repulsion range), at the current body positions, in an order
-   that depends only on the body data (identical on every rank)
+   range max(lubrication range, repulsion range), at the current body
+   positions, in an order that depends only on the body data (identical on
+   every rank)
 ------------------------------------------------------------------------- */
 
 void FixLubricateSplit::find_pairs()
