@@ -93,18 +93,20 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
   auto need = [&](int n, const char *kw) {
     if (iarg + n > narg) utils::missing_cmd_args(FLERR, std::string("fix lubricate/split ") + kw, error);
   };
+  // the value of a keyword that takes one number > 0
+  auto positive_value = [&](const char *kw) {
+    need(2, kw);
+    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (value <= 0.0) error->all(FLERR, "Fix {}: {} must be > 0, got {}", STYLE, kw, arg[iarg + 1]);
+    iarg += 2;
+    return value;
+  };
   while (iarg < narg) {
     const std::string kw = arg[iarg];
     if (kw == "sc") {
-      need(2, "sc");
-      sc = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (sc <= 0.0) error->all(FLERR, "Fix {}: sc must be > 0, got {}", STYLE, arg[iarg + 1]);
-      iarg += 2;
+      sc = positive_value("sc");
     } else if (kw == "eta") {
-      need(2, "eta");
-      eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (eta <= 0.0) error->all(FLERR, "Fix {}: eta must be > 0, got {}", STYLE, arg[iarg + 1]);
-      iarg += 2;
+      eta = positive_value("eta");
     } else if (kw == "repulsion") {
       need(3, "repulsion");
       f0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -116,11 +118,7 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
       }
       iarg += 3;
     } else if (kw == "rep_cut") {
-      need(2, "rep_cut");
-      rep_cut_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (rep_cut_factor <= 0.0)
-        error->all(FLERR, "Fix {}: rep_cut must be > 0, got {}", STYLE, arg[iarg + 1]);
-      iarg += 2;
+      rep_cut_factor = positive_value("rep_cut");
     } else if (kw == "tol") {
       need(2, "tol");
       tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -136,10 +134,7 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
                    arg[iarg + 2], arg[iarg + 1]);
       iarg += 3;
     } else if (kw == "gap_tol") {
-      need(2, "gap_tol");
-      gap_tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (gap_tol <= 0.0) error->all(FLERR, "Fix {}: gap_tol must be > 0, got {}", STYLE, arg[iarg + 1]);
-      iarg += 2;
+      gap_tol = positive_value("gap_tol");
     } else if (kw == "passes") {
       need(2, "passes");
       pass_max = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -162,11 +157,7 @@ FixLubricateSplit::FixLubricateSplit(LAMMPS *lmp, int narg, char **arg) :
                    "only logarithmically and SPH carries it)", STYLE);
       iarg += 2;
     } else if (kw == "sc_tangential") {
-      need(2, "sc_tangential");
-      sc_tangential = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (sc_tangential <= 0.0)
-        error->all(FLERR, "Fix {}: sc_tangential must be > 0, got {}", STYLE, arg[iarg + 1]);
-      iarg += 2;
+      sc_tangential = positive_value("sc_tangential");
     } else if (kw == "explicit") {
       need(2, "explicit");
       explicit_substeps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
