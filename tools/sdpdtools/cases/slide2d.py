@@ -152,7 +152,7 @@ def full(work, v):
             v.check(NAME, corrected[s][0], F, 5.0, what=f"sliding force/(eta W) at s = {what}, SPH + lubricate/split "
                     "tangential yes (sc_tangential 0.8 s_c, calibrated here), dx 0.2, box 40x28, "
                     "vs exact 2D Stokes (unbounded)")
-        if s in corrected_fine and s in FINE_CHECK_GAPS:
+        if s in FINE_CHECK_GAPS:    # a subset of corrected_fine
             v.check(NAME, corrected_fine[s][0], F, 5.0, what=f"sliding force/(eta W) at s = {what}, SPH + "
                     "lubricate/split tangential yes (sc_tangential 0.8 s_c), dx 0.1, box 20x14, "
                     "vs exact 2D Stokes (unbounded)")
