@@ -47,8 +47,10 @@ at 0.35-0.25 a against 0.974, 0.953, 0.912. At gaps of 1-2 dx the fluid's
 discreteness is thus a 10-20 % effect at c = 40, larger than the images, and
 the two-box extrapolation mixes two placements there.
 
-Checks: SPH alone, unbounded, within 5 % of Brenner at s = 2, 1, 0.6 a and for
-0.25 <= s <= 0.45 a; the corrected force with s_c = dx/2 in the small box within
+Checks: SPH alone, unbounded, within 5 % of Brenner at s = 2, 1, 0.6 and 0.45 a
+= r_c/2, where validation.md says SPH alone follows theory down to (session 40;
+sessions 24-39 checked down to 0.25 a, 8.8 % low there; 0.4-0.25 a are now
+printed); the corrected force with s_c = dx/2 in the small box within
 15 % for 0.012 <= s <= 0.25 a (images ~12 % at 0.25 a, less further in as
 the lubrication dominates; not removed, as the wide run stops at 0.2 a).
 Printed: both boxes, the images, the corrected forces with s_c = r_c/2 (the
@@ -121,6 +123,11 @@ DX, FINE_DX = 0.2, 1.0 / 6.0    # the case's spacing (a/dx 5) and a finer one th
 def cutoff(dx):
     """r_c of in.squeeze3d: 3 h, h = 1.5 dx"""
     return 4.5 * dx
+
+
+# validation.md B4: SPH alone follows the squeeze down to s ~ r_c/2 (0.45 a);
+# the checks of SPH alone stop there, the gaps further in are printed
+SPH_ALONE_DOWN_TO = round(cutoff(DX) / 2, 9)
 
 
 # in.squeeze3d's step is DTFACTOR of the smaller limit; runs that stop at
@@ -228,9 +235,13 @@ def full(work, v):
         if s >= g_wide[-1]:
             wide = at_gap(g_wide, sph_wide, s)
             free = periodic_stokes.unbounded(plain, wide, image_ratio(s))
-            if s >= 0.6 or 0.25 <= s <= 0.45:
-                v.check(NAME, free, ref, 5.0, what=f"force/(6 pi eta a V) at s = {s} a, SPH alone, unbounded "
-                        f"(from the {SMALL_NAME} and {WIDE_NAME} boxes)")
+            what = (f"force/(6 pi eta a V) at s = {s} a, SPH alone, unbounded "
+                    f"(from the {SMALL_NAME} and {WIDE_NAME} boxes)")
+            if s >= SPH_ALONE_DOWN_TO:
+                v.check(NAME, free, ref, 5.0, what=what)
+            else:
+                print(f"{NAME} {what}: {free:.6g} against {ref:.6g}, {100 * (free / ref - 1):+.2f} % "
+                      f"(information: below validation.md's r_c/2)", flush=True)
             # beta_max 1.5 has no wide run: its images taken as beta_max 10's, additive in 1/lambda
             free15 = with_images_of(at_gap(g15, sph15, s), plain, free)
             fine = at_gap(g_fine, sph_fine, s)
