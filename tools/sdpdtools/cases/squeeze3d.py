@@ -47,10 +47,10 @@ at 0.35-0.25 a against 0.974, 0.953, 0.912. At gaps of 1-2 dx the fluid's
 discreteness is thus a 10-20 % effect at c = 40, larger than the images, and
 the two-box extrapolation mixes two placements there.
 
-Checks: SPH alone, unbounded, within 5 % of Brenner at s = 2, 1, 0.6 and 0.45 a
-= r_c/2, where validation.md says SPH alone follows theory down to (session 40;
-sessions 24-39 checked down to 0.25 a, 8.8 % low there; 0.4-0.25 a are now
-printed); the corrected force with s_c = dx/2 in the small box within
+Checks: SPH alone, unbounded, within 5 % of Brenner at s = 2, 1, 0.6 a and at
+r_c/2 = 0.45 a, as far in as validation.md expects it to follow theory (session
+40; sessions 24-39 also checked 0.4-0.25 a, 8.8 % low at 0.25 a: those gaps are
+printed now); the corrected force with s_c = dx/2 in the small box within
 15 % for 0.012 <= s <= 0.25 a (images ~12 % at 0.25 a, less further in as
 the lubrication dominates; not removed, as the wide run stops at 0.2 a).
 Printed: both boxes, the images, the corrected forces with s_c = r_c/2 (the
