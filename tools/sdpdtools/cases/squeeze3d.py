@@ -127,7 +127,7 @@ def cutoff(dx):
 
 # validation.md B4: SPH alone follows the squeeze down to s ~ r_c/2 (0.45 a);
 # the checks of SPH alone stop there, the gaps further in are printed
-SPH_ALONE_DOWN_TO = round(cutoff(DX) / 2, 9)
+SPH_ALONE_DOWN_TO = cutoff(DX) / 2
 
 
 # in.squeeze3d's step is DTFACTOR of the smaller limit; runs that stop at
