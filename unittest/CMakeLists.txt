@@ -185,8 +185,14 @@ function(sdpd_fix_error_test name fixargs regex)
 endfunction()
 sdpd_fix_error_test(noshape "molecule wall 1 plane 0 1 0 0"
   "ERROR: Fix rigid/noslip-boundary: give the shape of the suspended bodies")
+# a tilted (triclinic) box runs; in Lees-Edwards shear the solids must be in fix deform's group
 sdpd_fix_error_test(triclinic "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
-  "ERROR: Fix rigid/noslip-boundary: triclinic boxes are not supported" -var triclinic yes)
+  "Loop time" -var triclinic yes)
+add_test(NAME error:fix-deform-group
+         COMMAND lmp -log none -echo none -in ${INPUTS}/in.lees-edwards -var nrun 10
+                 -var data ${INPUTS}/data.two-disks -var deformgroup fluid)
+set_tests_properties(error:fix-deform-group PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: Fix rigid/noslip-boundary: with fix deform remap v, the solids' atoms must be in the group of fix deform")
 sdpd_fix_error_test(wallbody "molecule wall 3 plane 0 1 0 0 wall 1 plane 0 -1 0 -1"
   "ERROR: Numeric index 3 is out of bounds \\(1-2\\)")
 sdpd_fix_error_test(shape "molecule shape cube radius 1 wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
@@ -305,6 +311,17 @@ add_test(NAME compute:hydrocluster
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrocluster.py ${SDPD_DIR}
                  $<TARGET_FILE:lmp> ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/hydrocluster)
 set_tests_properties(compute:hydrocluster PROPERTIES PASS_REGULAR_EXPRESSION "check_hydrocluster: OK")
+
+# ---- Lees-Edwards shear (fix deform remap v): Einstein viscosity and spin of a disk,
+# invariance under a shift across the boundary, a disk crossing it, a lubricated pair
+# across it on 1, 2 and 4 ranks (unittest/check_lees_edwards.py)
+foreach(mode einstein invariance crossing pair)
+  add_test(NAME fix:lees-edwards-${mode}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lees_edwards.py ${mode} ${SDPD_DIR}
+                   $<TARGET_FILE:lmp> ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/lees-edwards-${mode})
+  set_tests_properties(fix:lees-edwards-${mode} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "check_lees_edwards ${mode}: OK" FAIL_REGULAR_EXPRESSION "FAIL")
+endforeach()
 
 # ---- tools/shear_report and tools/shear_sweep on a tiny run; clear errors on bad input
 add_test(NAME tools:shear

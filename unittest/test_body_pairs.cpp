@@ -159,3 +159,143 @@ TEST(BodyPairs, DisjointSets)
   EXPECT_EQ(s.size[s.find(6)], 2);
   EXPECT_EQ(s.size[s.find(4)], 1);
 }
+
+// ---- tilted (triclinic) boxes, as in Lees-Edwards shear -------------------
+namespace {
+SDPD::PeriodicBox tilted_box(int dim, double lx, double ly, double lz, double yz, double xz, double xy)
+{
+  SDPD::PeriodicBox box{{-1.0, 0.5, 2.0}, {lx, ly, dim == 3 ? lz : 1.0}, {true, true, dim == 3}, dim};
+  box.tilt[0] = dim == 3 ? yz : 0.0;
+  box.tilt[1] = dim == 3 ? xz : 0.0;
+  box.tilt[2] = xy;
+  return box;
+}
+
+// a point at fractional coordinates f
+void point_at(const SDPD::PeriodicBox &box, const double f[3], double p[3])
+{
+  p[0] = box.lo[0] + f[0] * box.len[0] + f[1] * box.tilt[2] + f[2] * box.tilt[1];
+  p[1] = box.lo[1] + f[1] * box.len[1] + f[2] * box.tilt[0];
+  p[2] = box.lo[2] + f[2] * box.len[2];
+}
+
+double norm(const double d[3])
+{
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+}    // namespace
+
+// the minimum image of a tilted box is the shortest of all images (searched
+// by brute force over 5^dim of them) whenever that is below half the smallest
+// face width, and the image it reports is the lattice vector it took off
+TEST(BodyPairs, TiltedMinimumImageIsTheShortest)
+{
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (int dim : {2, 3})
+    for (double tilt : {0.0, 0.3, -0.5}) {
+      const auto box = tilted_box(dim, 6.0, 5.0, 7.0, 0.8 * tilt * 5.0, -0.6 * tilt * 6.0, tilt * 6.0);
+      double wmin = box.width(0);
+      for (int d = 1; d < dim; d++) wmin = std::min(wmin, box.width(d));
+      for (int t = 0; t < 3000; t++) {
+        double d0[3] = {12.0 * u(rng), 12.0 * u(rng), dim == 3 ? 12.0 * u(rng) : 0.0};
+        double d[3] = {d0[0], d0[1], d0[2]};
+        int image[3];
+        box.minimum_image(d, image);
+        double back[3];
+        SDPD::PeriodicBox::lattice_vector(box.len, box.tilt, image, back);
+        for (int k = 0; k < 3; k++) EXPECT_NEAR(d0[k] - back[k], d[k], 1e-12);
+        double best = 1e300;
+        for (int nz = (dim == 3 ? -3 : 0); nz <= (dim == 3 ? 3 : 0); nz++)
+          for (int ny = -3; ny <= 3; ny++)
+            for (int nx = -3; nx <= 3; nx++) {
+              const int n[3] = {nx, ny, nz};
+              double s[3];
+              SDPD::PeriodicBox::lattice_vector(box.len, box.tilt, n, s);
+              const double e[3] = {d0[0] - s[0], d0[1] - s[1], d0[2] - s[2]};
+              best = std::min(best, norm(e));
+            }
+        if (best < 0.5 * wmin) {
+          checked++;
+          EXPECT_NEAR(norm(d), best, 1e-12) << dim << "D tilt " << tilt;
+        }
+      }
+    }
+  EXPECT_GT(checked, 1000);
+}
+
+// fractional coordinates invert the box vectors; the face widths are the
+// volume over the area of the face (|b x c|, |c x a|, |a x b|); the wave
+// vectors are the reciprocal lattice: k(n).(m a + ...) = 2 pi n.m
+TEST(BodyPairs, TiltedFractionsWidthsAndWaveVectors)
+{
+  const auto box = tilted_box(3, 6.0, 5.0, 7.0, 1.5, -2.0, 2.5);
+  const double f[3] = {0.3, -0.7, 1.4};
+  double p[3], g[3];
+  point_at(box, f, p);
+  box.fraction(p, g);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(g[k], f[k], 1e-14);
+
+  const double a[3] = {6.0, 0.0, 0.0}, b[3] = {2.5, 5.0, 0.0}, c[3] = {-2.0, 1.5, 7.0};
+  auto cross = [](const double *x, const double *y, double *z) {
+    z[0] = x[1] * y[2] - x[2] * y[1];
+    z[1] = x[2] * y[0] - x[0] * y[2];
+    z[2] = x[0] * y[1] - x[1] * y[0];
+  };
+  double bc[3], ca[3], ab[3];
+  cross(b, c, bc);
+  cross(c, a, ca);
+  cross(a, b, ab);
+  const double volume = 6.0 * 5.0 * 7.0;
+  EXPECT_NEAR(box.width(0), volume / norm(bc), 1e-12);
+  EXPECT_NEAR(box.width(1), volume / norm(ca), 1e-12);
+  EXPECT_NEAR(box.width(2), volume / norm(ab), 1e-12);
+
+  const int n[3] = {2, -1, 3}, m[3] = {-1, 4, 2};
+  double k[3], s[3];
+  box.wave_vector(n, k);
+  SDPD::PeriodicBox::lattice_vector(box.len, box.tilt, m, s);
+  const double two_pi = 6.283185307179586;
+  EXPECT_NEAR(k[0] * s[0] + k[1] * s[1] + k[2] * s[2], two_pi * (n[0] * m[0] + n[1] * m[1] + n[2] * m[2]),
+              1e-10);
+
+  const auto flat = tilted_box(2, 6.0, 5.0, 1.0, 0.0, 0.0, 2.5);
+  EXPECT_NEAR(flat.width(1), 5.0, 1e-14);                                // across y: the height
+  EXPECT_NEAR(flat.width(0), 6.0 * 5.0 / std::hypot(2.5, 5.0), 1e-12);    // across x: area / |b|
+}
+
+// the cell list in tilted boxes (cells are slices of the fractional
+// coordinates) finds exactly the brute-force pairs of the tilted minimum image
+TEST(BodyPairs, TiltedCellListMatchesBruteForce)
+{
+  std::mt19937 rng(4321);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int dim : {2, 3})
+    for (double side : {7.0, 15.0, 24.0})
+      for (double tilt : {0.2, -0.5, 0.5}) {
+        const auto box = tilted_box(dim, side, side * 0.9, side * 1.1, tilt * side * 0.9, -tilt * side,
+                                    tilt * side);
+        const int n = dim == 2 ? (int) (0.5 * side * side) : (int) (0.08 * side * side * side);
+        std::vector<double> storage(3 * n), r(n);
+        std::vector<double *> x(n);
+        std::vector<int> solids;
+        for (int i = 0; i < n; i++) {
+          x[i] = &storage[3 * i];
+          const double f[3] = {u(rng), u(rng), dim == 3 ? u(rng) : 0.0};
+          point_at(box, f, x[i]);
+          r[i] = 0.3 + 0.4 * u(rng);
+          if (i % 6 != 2) solids.push_back(i);
+        }
+        PairSet found;
+        int visits = 0;
+        SDPD::for_each_near_pair(box, solids, x.data(), r.data(), 0.5, [&](int a, int b, const double *, double) {
+          visits++;
+          found.insert({std::min(a, b), std::max(a, b)});
+        });
+        const PairSet expect = brute_force(box, solids, x, r, 0.5);
+        EXPECT_GT(expect.size(), 5u);
+        EXPECT_EQ(found, expect) << dim << "D side " << side << " tilt " << tilt;
+        EXPECT_EQ(visits, (int) expect.size());
+      }
+}

@@ -180,6 +180,25 @@ TEST(Lubrication, ImplicitSqueezeUpdate)
 // N implicit sub-steps converge to the exact exponential decay of the squeeze
 // mode, u(t) = u0 exp(-c t/mu), at first order; explicit sub-steps diverge for
 // c dt_s/mu > 2
+// Lees-Edwards shear: b's image moves at V_b + dV. The squeeze then damps
+// (V_a - V_b - dV).e, the relative velocity of a and that image, and conserves
+// momentum as before; the explicit impulse sees the same velocity
+TEST(Lubrication, ImageVelocityEntersTheModeVelocity)
+{
+  const double e[3] = {0.6, 0.8, 0.0}, dv[3] = {1.5, 0.0, 0.0};
+  double va[4] = {1.0, -2.0, 0.0, 0.0}, vb[4] = {-0.3, 0.7, 0.0, 0.0};
+  const double ma = 2.0, mb = 5.0, k = 37.0;
+  const double ima[4] = {1 / ma, 1 / ma, 1 / ma, 1 / ma}, imb[4] = {1 / mb, 1 / mb, 1 / mb, 1 / mb};
+  SDPD::PairMode squeeze = SDPD::squeeze_mode(0, 1, e);
+  SDPD::add_image_velocity(squeeze, dv);
+  auto relative = [&]() { return (va[0] - vb[0] - dv[0]) * e[0] + (va[1] - vb[1] - dv[1]) * e[1]; };
+  const double u0 = relative(), p0x = ma * va[0] + mb * vb[0];
+  EXPECT_NEAR(SDPD::explicit_mode(squeeze, k, va, vb), -k * u0, 1e-13);
+  SDPD::implicit_mode(squeeze, k, 0.0, va, ima, vb, imb);
+  EXPECT_NEAR(relative(), u0 / (1.0 + k * (ma + mb) / (ma * mb)), 1e-14);
+  EXPECT_NEAR(ma * va[0] + mb * vb[0], p0x, 1e-13);
+}
+
 TEST(Lubrication, SubStepsConvergeToExponentialDecay)
 {
   double c = 5.0;

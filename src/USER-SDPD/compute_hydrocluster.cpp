@@ -159,10 +159,11 @@ void ComputeHydrocluster::init()
   double rmax = 0.0;
   for (int ib : solids) rmax = MAX(rmax, rigid->radius_of(ib));
   const double reach = 2.0 * rmax + (gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax);
+  const SDPD::PeriodicBox box = rigid->periodic_box();
   for (int d = 0; d < domain->dimension; d++)
-    if (domain->periodicity[d] && reach >= 0.5 * domain->prd[d])
+    if (domain->periodicity[d] && reach >= 0.5 * box.width(d))
       error->all(FLERR, "Compute {}: two radii plus the threshold ({}) exceed half the periodic box "
-                 "length {} in dimension {}", STYLE, reach, domain->prd[d], d + 1);
+                 "width {} in dimension {}", STYLE, reach, box.width(d), d + 1);
   last_step = -1;
 }
 
@@ -264,11 +265,19 @@ void ComputeHydrocluster::structure_factor()
 {
   const int dim = domain->dimension, m = sq_grid;
   double **x = rigid->body_center();
+  // the grid spans the box along its edges: deposit fractional coordinates
+  // (a tilted box's wave vectors are its reciprocal lattice vectors)
+  const SDPD::PeriodicBox box = rigid->periodic_box();
+  std::vector<double> fraction(3 * solids.size());
   std::vector<const double *> points;
-  for (int ib : solids) points.push_back(x[ib]);
+  for (size_t k = 0; k < solids.size(); k++) {
+    box.fraction(x[solids[k]], &fraction[3 * k]);
+    points.push_back(&fraction[3 * k]);
+  }
+  const double unit_lo[3] = {0.0, 0.0, 0.0}, unit_len[3] = {1.0, 1.0, 1.0};
   std::vector<double> grid;
   // the plain grid, then the interlaced one (shifted by half a cell)
-  SDPD::cic_deposit(dim, m, domain->boxlo, domain->prd, 0.0, points, grid);
+  SDPD::cic_deposit(dim, m, unit_lo, unit_len, 0.0, points, grid);
   std::copy(grid.begin(), grid.end(), sq_in);
   fftw_execute((fftw_plan) sq_plan);
   const auto *out = (const fftw_complex *) sq_out;
@@ -277,7 +286,7 @@ void ComputeHydrocluster::structure_factor()
     plain[2 * r] = out[r][0];
     plain[2 * r + 1] = out[r][1];
   }
-  SDPD::cic_deposit(dim, m, domain->boxlo, domain->prd, 0.5, points, grid);
+  SDPD::cic_deposit(dim, m, unit_lo, unit_len, 0.5, points, grid);
   std::copy(grid.begin(), grid.end(), sq_in);
   fftw_execute((fftw_plan) sq_plan);
   const int nz = m / 2 + 1, ny = dim == 3 ? m : 1;
@@ -289,10 +298,11 @@ void ComputeHydrocluster::structure_factor()
         // row-major r2c output: the last dimension is halved
         const int nk[3] = {SDPD::wave_number(i, m), dim == 3 ? SDPD::wave_number(j, m) : k,
                            dim == 3 ? k : 0};
-        double phase = 0.0;
+        double phase = 0.0, kvec[3];
+        box.wave_vector(nk, kvec);
         for (int d = 0; d < 3; d++) {
-          array[row][d] = d < dim ? 2.0 * MathConst::MY_PI * nk[d] / domain->prd[d] : 0.0;
-          phase += MathConst::MY_PI * nk[d] / m;    // k_d h/2
+          array[row][d] = kvec[d];
+          phase += MathConst::MY_PI * nk[d] / m;    // k.h/2 along each edge
         }
         const double c = std::cos(phase), s = std::sin(phase);
         const double re = 0.5 * (plain[2 * row] + out[row][0] * c - out[row][1] * s);

@@ -269,10 +269,11 @@ void FixLubricateSplit::init()
 
   // pairs are found by minimum image: the range must stay below half the box
   const double reach = 2.0 * radius_max + MAX(lubrication_range(), rep_cut);
+  const SDPD::PeriodicBox box = rigid->periodic_box();
   for (int d = 0; d < dim; d++)
-    if (domain->periodicity[d] && reach >= 0.5 * domain->prd[d])
+    if (domain->periodicity[d] && reach >= 0.5 * box.width(d))
       error->all(FLERR, "Fix {}: two radii plus the interaction range ({}) exceed half the periodic "
-                 "box length {} in dimension {}", STYLE, reach, domain->prd[d], d + 1);
+                 "box width {} in dimension {}", STYLE, reach, box.width(d), d + 1);
 
   v_start.assign(SOLID_DOF * nbody, 0.0);
   v_fine = v_coarse = v_trial = step_kick = v_start;
@@ -299,12 +300,21 @@ void FixLubricateSplit::find_pairs()
   const int nbody = rigid->body_count();
   double **x = rigid->body_center();
 
+  const SDPD::PeriodicBox box = rigid->periodic_box();
   auto add_pair = [&](int a, int b, const double e[3], double gap) {
     if (gap <= 0.0)
       error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g}) at step {}", STYLE,
                  rigid->body_id(a), rigid->body_id(b), gap, update->ntimestep);
     min_gap = MIN(min_gap, gap);
-    pairs.push_back(NearPair{a, b, {e[0], e[1], e[2]}, gap});
+    NearPair p{a, b, {e[0], e[1], e[2]}, gap, {0.0, 0.0, 0.0}};
+    if (!rigid->is_plane_wall(b)) {
+      // the velocity of the image of b that the pair search took
+      double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+      int image[3];
+      box.minimum_image(del, image);
+      rigid->image_velocity(image, p.dv);
+    }
+    pairs.push_back(p);
   };
 
   // solid-wall
@@ -319,7 +329,7 @@ void FixLubricateSplit::find_pairs()
     }
 
   // solid-solid: cell list of the centres (sdpd_body_pairs.h)
-  SDPD::for_each_near_pair(rigid->periodic_box(), spheres, x, rigid->body_radii(), range,
+  SDPD::for_each_near_pair(box, spheres, x, rigid->body_radii(), range,
                            [&](int a, int b, const double *e, double gap) { add_pair(a, b, e, gap); });
   search_step = update->ntimestep;
 }
@@ -390,15 +400,18 @@ void FixLubricateSplit::collect_modes()
     const double allowed = gap_tol * p.gap / dt;
     const bool wall = rigid->is_plane_wall(p.b);
     const double ra = rigid->radius_of(p.a), rb = wall ? -1.0 : rigid->radius_of(p.b);
-    if (p.gap < sc_used) {
-      const double squeeze = SqueezeResistance::correction(dim, eta_used, ra, rb, p.gap, sc_used);
-      modes.push_back(ModeTerm{SDPD::squeeze_mode(p.a, p.b, p.e), squeeze, allowed});
-    }
+    auto add_mode = [&](SDPD::PairMode m, double c) {
+      SDPD::add_image_velocity(m, p.dv);
+      modes.push_back(ModeTerm{m, c, allowed});
+    };
+    if (p.gap < sc_used)
+      add_mode(SDPD::squeeze_mode(p.a, p.b, p.e),
+               SqueezeResistance::correction(dim, eta_used, ra, rb, p.gap, sc_used));
     if (!tangential || p.gap >= sct_used) continue;
-    const double slide = TangentialResistance::sliding_correction(eta_used, ra, rb, p.gap, sct_used);
-    const double pump = TangentialResistance::pumping_correction(eta_used, ra, rb, p.gap, sct_used);
-    modes.push_back(ModeTerm{SDPD::sliding_mode(p.a, p.b, p.e, wall), slide, allowed});
-    modes.push_back(ModeTerm{SDPD::pumping_mode(p.a, p.b, p.e, ra, rb), pump, allowed});
+    add_mode(SDPD::sliding_mode(p.a, p.b, p.e, wall),
+             TangentialResistance::sliding_correction(eta_used, ra, rb, p.gap, sct_used));
+    add_mode(SDPD::pumping_mode(p.a, p.b, p.e, ra, rb),
+             TangentialResistance::pumping_correction(eta_used, ra, rb, p.gap, sct_used));
   }
 }
 

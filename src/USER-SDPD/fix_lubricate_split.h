@@ -38,10 +38,12 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
 
  private:
   // a pair of solids near contact: b may be a wall; e points from b to a
+  // (b's nearest image), whose velocity is V_b + dv (Lees-Edwards shear)
   struct NearPair {
     int a, b;
     double e[3];
     double gap;
+    double dv[3];
   };
 
   // one resisted mode of a lubricated pair (the squeeze, and in 2D with

@@ -169,6 +169,7 @@ FixRigidNoslipBoundary::FixRigidNoslipBoundary(LAMMPS *lmp, int narg, char **arg
     surface_curvature = cols == 7;
   }
   comm_forward = 1 + B_NCOL;
+  size_array_cols = 18;    // fix rigid's 15, then the angular velocity
   body_radius.assign(nbody, -1.0);
   is_wall.assign(nbody, 0);
   for (const auto &w : walls) is_wall[w.body - 1] = 1;
@@ -193,10 +194,21 @@ void FixRigidNoslipBoundary::init()
 {
   if (!force->pair || !force->pair_match("^sdpd/quintic", 0))
     error->all(FLERR, "Fix {} needs pair style sdpd/quintic", STYLE);
-  // the pairs of solids here, in fix lubricate/split and in compute hydrocluster take the
-  // orthogonal minimum image (periodic_box())
-  if (domain->triclinic) error->all(FLERR, "Fix {}: triclinic boxes are not supported", STYLE);
+  // Lees-Edwards shear: the ghost velocities of the body atoms must be shifted
+  // by their image's velocity as the fluid's are (AtomVec does so for the deform group)
+  if (domain->deform_vremap) {
+    int outside = 0, outside_all = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && !(atom->mask[i] & domain->deform_groupbit)) outside = 1;
+    MPI_Allreduce(&outside, &outside_all, 1, MPI_INT, MPI_MAX, world);
+    if (outside_all)
+      error->all(FLERR, "Fix {}: with fix deform remap v, the solids' atoms must be in the group "
+                 "of fix deform", STYLE);
+  }
 
+  // fix rigid sums the body velocities from the atoms here; in shear they
+  // are corrected in setup, once fix deform has set the box rates
+  shear_correction_pending = (reinitflag || !setupflag) && !inpfile;
   FixRigid::init();    // bodies from the boundary particles (each run: reinit)
   full_solid_mass_and_inertia();
   set_wall_geometry();
@@ -333,7 +345,9 @@ void FixRigidNoslipBoundary::initial_integrate(int vflag)
     MathExtra::q_to_exyz(quat[ib], ex_space[ib], ey_space[ib], ez_space[ib]);
   }
   v_init(vflag);
+  shift_atom_velocities(-1.0);    // set_xv's constraint virial takes the velocity change
   set_xv();
+  shift_atom_velocities(1.0);
 }
 
 void FixRigidNoslipBoundary::compute_forces_and_torques()
@@ -344,8 +358,15 @@ void FixRigidNoslipBoundary::compute_forces_and_torques()
 
 void FixRigidNoslipBoundary::setup(int vflag)
 {
+  shift_atom_velocities(-1.0);
   FixRigid::setup(vflag);    // sums the body forces itself, not through the function above
+  shift_atom_velocities(1.0);
   if (stage) stage->body_forces();
+}
+
+double FixRigidNoslipBoundary::compute_array(int i, int j)
+{
+  return j < 15 ? FixRigid::compute_array(i, j) : omega[i][j - 15];
 }
 
 double FixRigidNoslipBoundary::spin_z(int ib) const
@@ -382,6 +403,11 @@ SDPD::PeriodicBox FixRigidNoslipBoundary::periodic_box() const
     box.len[d] = domain->prd[d];
     box.periodic[d] = domain->periodicity[d] != 0;
   }
+  if (domain->triclinic) {
+    box.tilt[0] = domain->yz;
+    box.tilt[1] = domain->xz;
+    box.tilt[2] = domain->xy;
+  }
   return box;
 }
 
@@ -391,6 +417,8 @@ SDPD::PeriodicBox FixRigidNoslipBoundary::periodic_box() const
 
 void FixRigidNoslipBoundary::setup_pre_force(int vflag)
 {
+  if (shear_correction_pending) correct_body_velocities();
+  shear_correction_pending = false;
   if (surface_index >= 0) {
     frame_prev.resize(9 * nbody);
     for (int ib = 0; ib < nbody; ib++)
@@ -459,9 +487,11 @@ void FixRigidNoslipBoundary::fill_boundary_data()
     double *b = bdata[i];
     double unwrap[3];
     domain->unmap(x[i], xcmimage[i], unwrap);
+    double dv[3];    // V in the image the atom sits in (Lees-Edwards shear; else 0)
+    atom_image_velocity(i, dv);
     for (int d = 0; d < 3; d++) {
       b[B_CENTER + d] = xcm[ib][d] - unwrap[d];
-      b[B_VEL + d] = vcm[ib][d];
+      b[B_VEL + d] = vcm[ib][d] + dv[d];
       b[B_OMEGA + d] = omega[ib][d];
     }
     b[B_RADIUS] = body_radius[ib];
@@ -496,14 +526,24 @@ void FixRigidNoslipBoundary::fill_boundary_data()
 
 // variable size per atom: the body index, then the record only for boundary
 // particles (most ghosts are fluid); comm_forward is the maximum
-int FixRigidNoslipBoundary::pack_forward_comm(int n, int *list, double *buf, int, int *)
+int FixRigidNoslipBoundary::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
+  // a ghost across a periodic boundary in Lees-Edwards shear: V of its image,
+  // as AtomVec shifts the ghost velocities
+  double dv[3] = {0.0, 0.0, 0.0};
+  if (pbc_flag && domain->deform_vremap) {
+    const double *rate = domain->h_rate;
+    dv[0] = pbc[0] * rate[0] + pbc[5] * rate[5] + pbc[4] * rate[4];
+    dv[1] = pbc[1] * rate[1] + pbc[3] * rate[3];
+    dv[2] = pbc[2] * rate[2];
+  }
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int i = list[k];
     buf[m++] = solid[i];
-    if (solid[i] >= 0)
-      for (int c = 0; c < B_NCOL; c++) buf[m++] = bdata[i][c];
+    if (solid[i] < 0) continue;
+    for (int c = 0; c < B_NCOL; c++) buf[m++] = bdata[i][c];
+    for (int d = 0; d < 3; d++) buf[m - B_NCOL + B_VEL + d] += dv[d];
   }
   return m;
 }
@@ -532,7 +572,7 @@ void FixRigidNoslipBoundary::check_setup()
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) cutmax = MAX(cutmax, cut ? cut[i][j] : 0.0);
 
-  const SDPD::PeriodicBox box = periodic_box();    // (the box is orthogonal: init())
+  const SDPD::PeriodicBox box = periodic_box();
   auto surface_distance = [&](int ib, const double *p) {
     double n[3];
     if (is_wall[ib]) return wall_distance(ib, p, n);

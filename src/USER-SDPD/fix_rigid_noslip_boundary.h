@@ -82,8 +82,12 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   void wall_plane(int ib, double n[3], double off[3]) const;
   // signed distance of point p from the surface of wall ib (> 0 in the fluid); n = its normal
   double wall_distance(int ib, const double *p, double n[3]) const;
-  // the simulation box for the pair search between body centres
+  // the simulation box for the pair search between body centres (tilted if triclinic)
   SDPD::PeriodicBox periodic_box() const;
+  // the velocity of the periodic image n (box vectors) of a point relative
+  // to the point: in Lees-Edwards shear (fix deform remap v) the images move
+  // with the box's rate of change; zero otherwise
+  void image_velocity(const int n[3], double dv[3]) const;
   tagint body_id(int ib) const { return body2mol ? body2mol[ib] : ib + 1; }
   const int *atom_body() const { return body; }
 
@@ -93,10 +97,13 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
+  void final_integrate() override;
+  void pre_neighbor() override;
   void setup_pre_force(int) override;
   void pre_force(int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  double compute_array(int, int) override;
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
@@ -118,6 +125,13 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   std::vector<double> frame_prev;           // per body, 9: ex ey ez at the last surface update
 
   void compute_forces_and_torques() override;
+  // Lees-Edwards shear (fix_rigid_noslip_boundary_shear.cpp): the velocity
+  // of a body atom (and its record's V) is that of the image the atom sits in
+  bool shear_images() const;
+  void atom_image_velocity(int i, double dv[3]) const;    // of body atom i's image, relative to its centre
+  void shift_atom_velocities(double sign);
+  void correct_body_velocities();
+  bool shear_correction_pending = false;
   void rotate_surface_data();
   void full_solid_mass_and_inertia();
   void set_wall_geometry();

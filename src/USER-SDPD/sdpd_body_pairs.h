@@ -14,15 +14,84 @@
 
 namespace SDPD {
 
+// The simulation box: origin lo, edge lengths len (LAMMPS's xprd, yprd, zprd)
+// and tilts (LAMMPS's yz, xz, xy), i.e. the box vectors a = (lx, 0, 0),
+// b = (xy, ly, 0), c = (xz, yz, lz); all tilts 0 for an orthogonal box.
 struct PeriodicBox {
   double lo[3], len[3];
   bool periodic[3];
   int dim;
+  double tilt[3] = {0.0, 0.0, 0.0};    // yz, xz, xy
 
-  void minimum_image(double d[3]) const
+  // n[0] a + n[1] b + n[2] c, for box vectors of edge lengths e and tilts t
+  // (also the velocity of image n when e and t are the box's rates of change)
+  static void lattice_vector(const double e[3], const double t[3], const int n[3], double out[3])
   {
-    for (int k = 0; k < dim; k++)
-      if (periodic[k]) d[k] -= len[k] * std::round(d[k] / len[k]);
+    out[0] = n[0] * e[0] + n[1] * t[2] + n[2] * t[1];
+    out[1] = n[1] * e[1] + n[2] * t[0];
+    out[2] = n[2] * e[2];
+  }
+
+  // d minus the lattice vector n a + ... that makes it shortest along the
+  // periodic dimensions, z first, then y, then x (as LAMMPS's
+  // Domain::minimum_image; exact for |d| below half of every face width);
+  // image, if given, receives n
+  void minimum_image(double d[3], int image[3] = nullptr) const
+  {
+    int n[3] = {0, 0, 0};
+    for (int k = dim - 1; k >= 0; k--) {
+      if (!periodic[k]) continue;
+      n[k] = (int) std::round(d[k] / len[k]);
+      if (k == 2) {
+        d[0] -= n[2] * tilt[1];
+        d[1] -= n[2] * tilt[0];
+      } else if (k == 1) {
+        d[0] -= n[1] * tilt[2];
+      }
+      d[k] -= n[k] * len[k];
+    }
+    if (image)
+      for (int k = 0; k < 3; k++) image[k] = n[k];
+  }
+
+  // fractional coordinates f of p along the box vectors (p = lo + f0 a + f1 b + f2 c)
+  void fraction(const double *p, double f[3]) const
+  {
+    f[2] = dim == 3 ? (p[2] - lo[2]) / len[2] : 0.0;
+    f[1] = (p[1] - lo[1] - f[2] * tilt[0]) / len[1];
+    f[0] = (p[0] - lo[0] - f[1] * tilt[2] - f[2] * tilt[1]) / len[0];
+  }
+
+  // the gradient of the fractional coordinate f_d (the row d of the inverse box matrix)
+  void fraction_gradient(int d, double g[3]) const
+  {
+    const double lx = len[0], ly = len[1], lz = len[2];
+    const double yz = tilt[0], xz = tilt[1], xy = tilt[2];
+    g[0] = d == 0 ? 1.0 / lx : 0.0;
+    g[1] = d == 0 ? -xy / (lx * ly) : (d == 1 ? 1.0 / ly : 0.0);
+    g[2] = d == 0 ? (xy * yz - ly * xz) / (lx * ly * lz) : (d == 1 ? -yz / (ly * lz) : 1.0 / lz);
+  }
+
+  // the distance between the two faces of the box across dimension d (its
+  // edge length when orthogonal): the largest sphere fits in min width
+  double width(int d) const
+  {
+    double g[3];
+    fraction_gradient(d, g);
+    if (dim == 2) g[2] = 0.0;
+    return 1.0 / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  }
+
+  // the wave vector 2 pi sum_d n_d grad f_d of wave numbers n (a reciprocal lattice vector)
+  void wave_vector(const int n[3], double k[3]) const
+  {
+    const double two_pi = 6.283185307179586476925;
+    k[0] = k[1] = k[2] = 0.0;
+    for (int d = 0; d < dim; d++) {
+      double g[3];
+      fraction_gradient(d, g);
+      for (int c = 0; c < dim; c++) k[c] += two_pi * n[d] * g[c];
+    }
   }
 };
 
@@ -31,12 +100,10 @@ struct PeriodicBox {
 class CentreGrid {
  public:
   CentreGrid(const PeriodicBox &box, const std::vector<int> &solids, const double *const *x, double reach) :
-      head_(), next_(solids.size(), -1), coords_(3 * solids.size(), 0)
+      box_(box), head_(), next_(solids.size(), -1), coords_(3 * solids.size(), 0)
   {
     for (int d = 0; d < 3; d++) {
       ncell_[d] = 1;
-      cell_len_[d] = 1.0;
-      lo_[d] = box.lo[d];
       periodic_[d] = box.periodic[d];
     }
     // cells at least reach wide, but not many more cells than solids (a large
@@ -44,7 +111,7 @@ class CentreGrid {
     const double cells_max = 8.0 * (double) solids.size() + 27.0;
     double per_dim[3] = {1.0, 1.0, 1.0}, total = 1.0;
     for (int d = 0; d < box.dim; d++) {
-      per_dim[d] = reach > 0.0 ? std::floor(box.len[d] / reach) : 1.0;
+      per_dim[d] = reach > 0.0 ? std::floor(box.width(d) / reach) : 1.0;
       if (!(per_dim[d] >= 1.0)) per_dim[d] = 1.0;
       total *= per_dim[d];
     }
@@ -53,7 +120,6 @@ class CentreGrid {
       int n = (int) std::fmax(1.0, std::floor(per_dim[d] / shrink));
       if (n < 3) n = 1;    // fewer than 3 cells would visit a neighbour cell twice
       ncell_[d] = n;
-      cell_len_[d] = box.len[d] / n;
     }
     head_.assign(ncell_[0] * ncell_[1] * ncell_[2], -1);
     // insert in reverse so every cell lists its solids in input order
@@ -66,11 +132,15 @@ class CentreGrid {
     }
   }
 
-  // the cell of a point (periodic dimensions wrapped, others clamped)
+  // the cell of a point (periodic dimensions wrapped, others clamped); the
+  // cells are slices of the fractional coordinates, each at least reach wide
+  // between its faces, also in a tilted box
   void cell_of(const double *p, int c[3]) const
   {
+    double f[3];
+    box_.fraction(p, f);
     for (int d = 0; d < 3; d++) {
-      int ic = (int) std::floor((p[d] - lo_[d]) / cell_len_[d]);
+      int ic = (int) std::floor(f[d] * ncell_[d]);
       if (periodic_[d]) ic = ((ic % ncell_[d]) + ncell_[d]) % ncell_[d];
       c[d] = ic < 0 ? 0 : (ic >= ncell_[d] ? ncell_[d] - 1 : ic);
     }
@@ -103,8 +173,8 @@ class CentreGrid {
   }
 
  private:
+  PeriodicBox box_;
   int ncell_[3];
-  double cell_len_[3], lo_[3];
   bool periodic_[3];
   std::vector<int> head_, next_, coords_;
 
@@ -114,7 +184,7 @@ class CentreGrid {
 // For every pair (a, b), a < b, of the listed solids with surface gap
 // |x_a - x_b| - r_a - r_b < range, call visit(a, b, e, gap) with e the unit
 // vector from b to a (minimum image). Pairs come in an order that depends only
-// on the input. Requires 2 max(r) + range < half of every periodic length.
+// on the input. Requires 2 max(r) + range < half of every periodic face width.
 template <class Visit>
 void for_each_near_pair(const PeriodicBox &box, const std::vector<int> &solids,
                         const double *const *x, const double *radius, double range, Visit visit)

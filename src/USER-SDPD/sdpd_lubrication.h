@@ -112,13 +112,22 @@ struct TangentialResistance {
 // u = ja.x_a + jb.x_b of the two solids' generalized velocities x; its
 // resistance acts as the generalized impulse lambda ja on a and lambda jb on b
 // (for the spin entry: an angular impulse lambda j[3] a). Every mode has
-// jb = -ja in V, so each impulse conserves momentum.
+// jb = -ja in V, so each impulse conserves momentum. u0 is the part of u that
+// no impulse changes: b's periodic image moves at V_b + dV in Lees-Edwards
+// shear (fix deform remap v), which adds jb.dV.
 constexpr int SOLID_DOF = 4;
 
 struct PairMode {
   int a, b;
   double ja[SOLID_DOF], jb[SOLID_DOF];
+  double u0 = 0.0;
 };
+
+// the image velocity dV of b (3 components) into the mode's u0
+inline void add_image_velocity(PairMode &m, const double dv[3])
+{
+  m.u0 = m.jb[0] * dv[0] + m.jb[1] * dv[1] + m.jb[2] * dv[2];
+}
 
 // the squeeze: u = (V_a - V_b).e, e the unit vector from b to a
 inline PairMode squeeze_mode(int a, int b, const double e[3])
@@ -150,7 +159,8 @@ inline PairMode pumping_mode(int a, int b, const double e[3], double a1, double 
 inline void mode_velocity(const PairMode &m, const double *xa, const double *ima, const double *xb,
                           const double *imb, double &u, double &inv_mu)
 {
-  u = inv_mu = 0.0;
+  u = m.u0;
+  inv_mu = 0.0;
   for (int d = 0; d < SOLID_DOF; d++) {
     u += m.ja[d] * xa[d] + m.jb[d] * xb[d];
     inv_mu += m.ja[d] * m.ja[d] * ima[d] + m.jb[d] * m.jb[d] * imb[d];
@@ -238,7 +248,7 @@ inline int solve_coupled_substep(const CoupledPair *pairs, int n, double *x, con
 // -k u; stable only for k/mu < 2
 inline double explicit_mode(const PairMode &m, double k, const double *xa, const double *xb)
 {
-  double u = 0.0;
+  double u = m.u0;
   for (int d = 0; d < SOLID_DOF; d++) u += m.ja[d] * xa[d] + m.jb[d] * xb[d];
   return -k * u;
 }
