@@ -20,9 +20,9 @@ Usage: check_lees_edwards.py MODE TOP LMP INPUTS WORK, MODE one of
               it, while its velocity relative to the local profile and its spin
               stay continuous (change below 1e-3 gdot a between outputs);
   pair        two lubricated disks (fix lubricate/split) passing each other across
-              the y boundary and the same pair mid-box: gaps agree within 1 %;
-              the pair across the boundary is the same on 1, 2 and 4 MPI ranks
-              to 1e-10.
+              the y boundary and the same pair mid-box: gaps agree within 1 %,
+              the virial viscosity within 0.2 %; the pair across the boundary is
+              the same on 1, 2 and 4 MPI ranks to 1e-10.
 """
 import os
 import subprocess
@@ -127,6 +127,11 @@ elif MODE == "pair":
     check("pair across the boundary: lubricated throughout (pairs)", lubricated, 1, 0, lubricated == 1)
     rel = float(np.max(np.abs(gap_edge / gap_mid - 1)))
     check("gap across the boundary vs mid-box, largest relative difference", rel, 0, 0.01, rel < 0.01)
+    # the virial stress counts the lubrication and repulsion between the centres
+    # with the minimum-image lever, so it does not depend on where the pair sits
+    deta = float(np.max(np.abs(edge[1]["v_eta"][1:] / mid["v_eta"][1:] - 1)))
+    check("viscosity (virial) across the boundary vs mid-box, largest relative difference", deta, 0, 2e-3,
+          deta < 2e-3)
     cols = ["f_solids[1][1]", "f_solids[1][2]", "f_solids[1][4]", "f_solids[2][4]", "f_solids[2][5]", "v_w"]
     for n in (2, 4):
         dev = max(float(np.max(np.abs(edge[n][c] - edge[1][c]))) for c in cols)

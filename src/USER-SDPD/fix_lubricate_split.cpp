@@ -353,6 +353,7 @@ void FixLubricateSplit::velocity_stage()
   ScopedTimer timer(stage_time);
   steps++;
   std::fill(prescribed_force.begin(), prescribed_force.end(), 0.0);
+  std::fill(lub_virial, lub_virial + 6, 0.0);
   // the positions are those of the last body_forces() (end of the previous
   // step, or setup): reuse its pairs
   if (search_step != update->ntimestep - 1) find_pairs();
@@ -377,7 +378,29 @@ void FixLubricateSplit::velocity_stage()
 
   store_velocities();
   const double dt = update->dt;
-  for (size_t k = 0; k < j_fine.size(); k++) prescribed_force[k] = j_fine[k] / dt;
+  for (size_t k = 0; k < prescribed_force.size(); k++) prescribed_force[k] = j_fine[k] / dt;
+  // each mode's force on a, lambda ja / dt, at the lever from b to a
+  const size_t tail = prescribed_force.size();
+  for (size_t k = 0; k < modes.size(); k++) {
+    const double *ja = modes[k].mode.ja, *r = modes[k].lever, lambda = j_fine[tail + k] / dt;
+    add_virial(r, lambda * ja[0], lambda * ja[1], lambda * ja[2], lub_virial);
+  }
+}
+
+// r (x) F into v (xx yy zz xy xz yz, LAMMPS's order; xy = r_x F_y)
+void FixLubricateSplit::add_virial(const double r[3], double fx, double fy, double fz, double v[6])
+{
+  v[0] += r[0] * fx;
+  v[1] += r[1] * fy;
+  v[2] += r[2] * fz;
+  v[3] += r[0] * fy;
+  v[4] += r[0] * fz;
+  v[5] += r[1] * fz;
+}
+
+void FixLubricateSplit::add_pair_virial(double *v) const
+{
+  for (int k = 0; k < 6; k++) v[k] += lub_virial[k] + rep_virial[k];
 }
 
 double FixLubricateSplit::lubrication_range() const
@@ -400,9 +423,10 @@ void FixLubricateSplit::collect_modes()
     const double allowed = gap_tol * p.gap / dt;
     const bool wall = rigid->is_plane_wall(p.b);
     const double ra = rigid->radius_of(p.a), rb = wall ? -1.0 : rigid->radius_of(p.b);
+    const double dist = ra + p.gap + (wall ? 0.0 : rb);
     auto add_mode = [&](SDPD::PairMode m, double c) {
       SDPD::add_image_velocity(m, p.dv);
-      modes.push_back(ModeTerm{m, c, allowed});
+      modes.push_back(ModeTerm{m, c, allowed, {dist * p.e[0], dist * p.e[1], dist * p.e[2]}});
     };
     if (p.gap < sc_used)
       add_mode(SDPD::squeeze_mode(p.a, p.b, p.e),
@@ -536,8 +560,9 @@ const double *FixLubricateSplit::kick_of(int nsub)
 void FixLubricateSplit::solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j)
 {
   v = v_start;
-  std::fill(j.begin(), j.end(), 0.0);
   const int n = (int) modes.size();
+  const size_t tail = prescribed_force.size();
+  j.assign(tail + n, 0.0);
   const double dts = update->dt / nsweep;
   coupled.resize(n);
   held.resize(n);
@@ -546,7 +571,10 @@ void FixLubricateSplit::solve_implicit(int nsweep, std::vector<double> &v, std::
     const int passes =
         SDPD::solve_coupled_substep(coupled.data(), n, v.data(), inv_mass.data(), kick_of(nsweep),
                                     rigid->body_count(), held.data(), pass_max);
-    for (int k = 0; k < n; k++) accumulate_prescribed(modes[k].mode, held[k], j);
+    for (int k = 0; k < n; k++) {
+      accumulate_prescribed(modes[k].mode, held[k], j);
+      j[tail + k] += held[k];
+    }
     substeps_total++;
     passes_total += std::abs(passes);
     if (passes < 0 && pass_max > 1) {
@@ -564,7 +592,8 @@ void FixLubricateSplit::solve_implicit(int nsweep, std::vector<double> &v, std::
 void FixLubricateSplit::solve_explicit(int nsub, std::vector<double> &v, std::vector<double> &j)
 {
   v = v_start;
-  std::fill(j.begin(), j.end(), 0.0);
+  const size_t tail = prescribed_force.size();
+  j.assign(tail + modes.size(), 0.0);
   explicit_impulse.resize(modes.size());
   const double dts = update->dt / nsub;
   const double *kick = kick_of(nsub);
@@ -580,6 +609,7 @@ void FixLubricateSplit::solve_explicit(int nsub, std::vector<double> &v, std::ve
       const int a = SOLID_DOF * m.a, b = SOLID_DOF * m.b;
       SDPD::apply_mode_impulse(m, explicit_impulse[k], &v[a], &inv_mass[a], &v[b], &inv_mass[b]);
       accumulate_prescribed(m, explicit_impulse[k], j);
+      j[tail + k] += explicit_impulse[k];
     }
   }
 }
@@ -609,6 +639,7 @@ void FixLubricateSplit::body_forces()
   find_pairs();
   double **fcm = rigid->body_force();
   n_repelling = 0;
+  std::fill(rep_virial, rep_virial + 6, 0.0);
   if (f0 > 0.0) {
     const double tau = 1.0 / tau_inv;
     for (const auto &p : pairs) {
@@ -619,6 +650,10 @@ void FixLubricateSplit::body_forces()
         fcm[p.a][d] += f * p.e[d];
         fcm[p.b][d] -= f * p.e[d];
       }
+      const bool wall = rigid->is_plane_wall(p.b);
+      const double dist = rigid->radius_of(p.a) + p.gap + (wall ? 0.0 : rigid->radius_of(p.b));
+      const double r[3] = {dist * p.e[0], dist * p.e[1], dist * p.e[2]};
+      add_virial(r, f * p.e[0], f * p.e[1], f * p.e[2], rep_virial);
     }
   }
   // the spin entry's generalized force is T_z/a

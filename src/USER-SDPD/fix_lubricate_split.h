@@ -31,6 +31,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   void init() override;
   void velocity_stage() override;
   void body_forces() override;
+  void add_pair_virial(double *) const override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -52,6 +53,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
     SDPD::PairMode mode;
     double c;
     double allowed;    // converged change of its velocity over a step (gap_tol gap/dt)
+    double lever[3];   // from b (its image, or the wall plane) to a's centre, for the virial
   };
 
   std::string rigid_id;
@@ -90,7 +92,8 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   std::vector<ModeTerm> modes;         // the resisted modes of the pairs with gap < s_c
   bigint search_step = -1;             // step of the last find_pairs
   // SOLID_DOF per body: generalized velocities, the generalized impulses on
-  // prescribed entries, and the lubrication force (and torque/a) on them
+  // prescribed entries (j_*; then one entry per mode: its impulse over the
+  // step), and the lubrication force (and torque/a) on them
   std::vector<double> v_start, v_fine, v_coarse, v_trial;
   std::vector<double> j_fine, j_coarse, j_trial;
   std::vector<double> prescribed_force;
@@ -98,6 +101,8 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   std::vector<double> step_kick, kick_part;    // SOLID_DOF per body: dt F/M of the step, and a sweep's part
   std::vector<SDPD::CoupledPair> coupled;    // the modes as the sub-step solver takes them
   std::vector<double> held;                  // per mode: its impulse in the sub-step
+  // the virial of the last step's lubrication impulses (/dt) and of the repulsion
+  double lub_virial[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, rep_virial[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
   // output
   bigint steps, sweeps_total, steps_at_max;
@@ -119,6 +124,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   void accumulate_prescribed(const SDPD::PairMode &m, double impulse, std::vector<double> &j) const;
   double relative_change(const std::vector<double> &fine, const std::vector<double> &coarse) const;
   void adaptive_solve();
+  static void add_virial(const double r[3], double fx, double fy, double fz, double v[6]);
 };
 
 }    // namespace LAMMPS_NS

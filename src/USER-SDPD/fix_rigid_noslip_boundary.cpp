@@ -320,15 +320,12 @@ void FixRigidNoslipBoundary::wall_plane(int ib, double n[3], double off[3]) cons
 /* ----------------------------------------------------------------------
    integration with an attached stage: fix rigid's half kick, the stage on
    the velocities (implicit lubrication), then fix rigid's drift and rotation.
-   Without a stage this is fix rigid's step, operation for operation.
+   Without a stage this is fix rigid's step, operation for operation, but for
+   the virial (tally_virial) and the velocities in Lees-Edwards shear.
 ------------------------------------------------------------------------- */
 
 void FixRigidNoslipBoundary::initial_integrate(int vflag)
 {
-  if (!stage) {
-    FixRigid::initial_integrate(vflag);
-    return;
-  }
   for (int ib = 0; ib < nbody; ib++) {
     const double dtfm = dtf / masstotal[ib];
     for (int d = 0; d < 3; d++) {
@@ -336,7 +333,7 @@ void FixRigidNoslipBoundary::initial_integrate(int vflag)
       angmom[ib][d] += dtf * torque[ib][d] * tflag[ib][d];
     }
   }
-  stage->velocity_stage();
+  if (stage) stage->velocity_stage();
   for (int ib = 0; ib < nbody; ib++) {
     for (int d = 0; d < 3; d++) xcm[ib][d] += dtv * vcm[ib][d];
     MathExtra::angmom_to_omega(angmom[ib], ex_space[ib], ey_space[ib], ez_space[ib], inertia[ib],
@@ -345,9 +342,13 @@ void FixRigidNoslipBoundary::initial_integrate(int vflag)
     MathExtra::q_to_exyz(quat[ib], ex_space[ib], ey_space[ib], ez_space[ib]);
   }
   v_init(vflag);
-  shift_atom_velocities(-1.0);    // set_xv's constraint virial takes the velocity change
+  // fix rigid's constraint virial is replaced by this fix's (tally_virial)
+  const int ev = evflag;
+  evflag = 0;
+  shift_atom_velocities(-1.0);
   set_xv();
   shift_atom_velocities(1.0);
+  evflag = ev;
 }
 
 void FixRigidNoslipBoundary::compute_forces_and_torques()
@@ -362,6 +363,40 @@ void FixRigidNoslipBoundary::setup(int vflag)
   FixRigid::setup(vflag);    // sums the body forces itself, not through the function above
   shift_atom_velocities(1.0);
   if (stage) stage->body_forces();
+  v_init(vflag);    // drops fix rigid's constraint virial of setup
+  if (evflag) tally_virial();
+}
+
+/* ----------------------------------------------------------------------
+   The virial of the solids, in place of fix rigid's constraint virial (which
+   takes the layer atoms' m dv/dt, not the full solid's mass nor the forces an
+   attached stage puts on the centres, at absolute positions): each body's
+   internal stress, which carries the forces on its atoms to its centre,
+   -sum_b (x_b - X) (x) f_b per atom (quasi-static: the solids' inertia is left
+   out, O(Re)), and the stage's pair forces between centres (lubrication,
+   repulsion; global only, the same on every rank, so tallied on rank 0).
+   With the pair forces this is the suspension's stress, also across
+   periodic boundaries.
+------------------------------------------------------------------------- */
+
+void FixRigidNoslipBoundary::tally_virial()
+{
+  double **x = atom->x, **f = atom->f;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int ib = body[i];
+    if (ib < 0) continue;
+    double unwrap[3], r[3];
+    domain->unmap(x[i], xcmimage[i], unwrap);
+    MathExtra::sub3(unwrap, xcm[ib], r);
+    double vr[6] = {-r[0] * f[i][0], -r[1] * f[i][1], -r[2] * f[i][2],
+                    -r[0] * f[i][1], -r[0] * f[i][2], -r[1] * f[i][2]};
+    v_tally(1, &i, 1.0, vr);
+  }
+  if (stage && vflag_global && comm->me == 0) {
+    double pair[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    stage->add_pair_virial(pair);
+    for (int k = 0; k < 6; k++) virial[k] += pair[k];
+  }
 }
 
 double FixRigidNoslipBoundary::compute_array(int i, int j)

@@ -54,6 +54,9 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
    public:
     virtual void velocity_stage() = 0;
     virtual void body_forces() = 0;
+    // adds the virial (xx yy zz xy xz yz, r_x F_y for xy) of the stage's pair
+    // forces between bodies in the last step, the same on every rank
+    virtual void add_pair_virial(double *) const {}
 
    protected:
     ~BodyStage() = default;    // never deleted through this interface
@@ -131,6 +134,7 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   void atom_image_velocity(int i, double dv[3]) const;    // of body atom i's image, relative to its centre
   void shift_atom_velocities(double sign);
   void correct_body_velocities();
+  void tally_virial();
   bool shear_correction_pending = false;
   void rotate_surface_data();
   void full_solid_mass_and_inertia();

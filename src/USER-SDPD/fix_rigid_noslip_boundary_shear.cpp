@@ -142,9 +142,13 @@ void FixRigidNoslipBoundary::pre_neighbor()
 
 void FixRigidNoslipBoundary::final_integrate()
 {
-  // fix rigid's set_v() takes the atom velocities (their change gives the
-  // constraint virial) and sets them, in the centre's image
+  // fix rigid's set_v() sets the atom velocities in the centre's image; its
+  // constraint virial is replaced by tally_virial()
+  const int ev = evflag;
+  evflag = 0;
   shift_atom_velocities(-1.0);
   FixRigid::final_integrate();
   shift_atom_velocities(1.0);
+  evflag = ev;
+  if (evflag) tally_virial();
 }
