@@ -144,6 +144,14 @@ add_test(NAME example:water_couette
 set_tests_properties(example:water_couette PROPERTIES
   PASS_REGULAR_EXPRESSION "water_couette: wall shear stress .* PASS" FAIL_REGULAR_EXPRESSION "FAIL|ERROR")
 
+# examples/bulk_shear: Lees-Edwards shear of its 24 disks for 0.05 strain units (it runs and reports)
+add_test(NAME example:bulk_shear
+         COMMAND lmp -log none -echo none -in ${SDPD_DIR}/examples/bulk_shear/in.bulk_shear
+                 -var data ${SDPD_DIR}/examples/bulk_shear/data.bulk -var nstrain 0.05 -var skip 0.02)
+set_tests_properties(example:bulk_shear PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PASS_REGULAR_EXPRESSION "bulk_shear: phi 0.3, relative viscosity [0-9.]+ over strain 0.02 to 0.05"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 # ---- plugin: load sdpdplugin.so into lmp and run ------------------------------
 add_test(NAME plugin:load
          COMMAND lmp -log none -echo none -in ${INPUTS}/in.plugin -var plugin $<TARGET_FILE:sdpdplugin>

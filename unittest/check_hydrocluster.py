@@ -105,14 +105,15 @@ def direct_sq(points, k):
     return (np.cos(phase).sum() ** 2 + np.sin(phase).sum() ** 2) / len(points)
 
 
+# In a tilted box (xy 3, the centres as they are) the wave vectors are its reciprocal lattice's
 M = 64
 pts = np.array(chain + ring + pair + lone)
-for nprocs in (1, 4):
-    wd = os.path.join(WORK, f"sq-np{nprocs}")
+for nprocs, tilt in ((1, 0.0), (4, 0.0), (1, 3.0)):
+    wd = os.path.join(WORK, f"sq-np{nprocs}-tilt{tilt}")
     os.makedirs(wd, exist_ok=True)
     subprocess.run(mpirun_prefix(nprocs) + [LMP, "-in", os.path.join(INPUTS, "in.hydrocluster"), "-log", "log", "-screen",
                           "none", "-var", "data", os.path.join(WORK, "data.periodic"), "-var", "hcargs",
-                          f"sq {M}"], cwd=wd, check=True)
+                          f"sq {M}", "-var", "tilt", str(tilt)], cwd=wd, check=True)
     rows = []
     for line in open(os.path.join(wd, "pn.dat")):
         p = line.split()
@@ -121,14 +122,14 @@ for nprocs in (1, 4):
     rows = np.array(rows)
     worst, count = 0.0, 0
     for kx, ky, kz, sk in rows:
-        nx, ny = round(kx * 12 / (2 * np.pi)), round(ky * 12 / (2 * np.pi))
+        nx, ny = round(kx * 12 / (2 * np.pi)), round((kx * tilt + ky * 12) / (2 * np.pi))    # k.a, k.b
         if abs(nx) <= M // 16 and abs(ny) <= M // 16:
             ref = direct_sq(pts, np.array([kx, ky]))
             worst = max(worst, abs(sk - ref) / max(ref, 1.0))
             count += 1
     ok = count == (2 * (M // 16) + 1) * (M // 16 + 1) and worst < 0.01 and len(rows) == M * (M // 2 + 1)
     failed += not ok
-    print(f"hydrocluster sq np{nprocs}: {len(rows)} wave vectors, worst relative difference from the "
+    print(f"hydrocluster sq np{nprocs} xy {tilt}: {len(rows)} wave vectors, worst relative difference from the "
           f"direct sum {worst:.3g} over {count} with |n| <= {M // 16} {'PASS' if ok else 'FAIL'}")
 # bad keyword values: a clear error naming the style and the value
 for args, message in (("wallgap 0", "ERROR: Compute hydrocluster: wallgap must be > 0, got 0"),
