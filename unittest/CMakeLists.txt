@@ -260,6 +260,13 @@ add_test(NAME fix:restart-hamiltonian
                  ${CMAKE_CURRENT_BINARY_DIR}/restart-hamiltonian in.disk-restart -var bpressure hamiltonian)
 set_tests_properties(fix:restart-hamiltonian PROPERTIES PASS_REGULAR_EXPRESSION
                      "restart: max difference .* \\(PASS\\)")
+# in Lees-Edwards shear with the disk across the top boundary (the box tilt and the
+# body velocities of the images come back from the restart file)
+add_test(NAME fix:restart-lees-edwards
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.sh $<TARGET_FILE:lmp> ${INPUTS}
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart-lees-edwards in.disk-restart -var shear 0.1 -var yd 5.6)
+set_tests_properties(fix:restart-lees-edwards PROPERTIES PASS_REGULAR_EXPRESSION
+                     "restart: max difference .* \\(PASS\\)")
 
 # ---- fix lubricate/split: bad input, overlaps, sweep count at its maximum -----------
 function(sdpd_lub_test name lubargs regex)
