@@ -327,6 +327,14 @@ add_test(NAME compute:hydrocluster
                  $<TARGET_FILE:lmp> ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/hydrocluster)
 set_tests_properties(compute:hydrocluster PROPERTIES PASS_REGULAR_EXPRESSION "check_hydrocluster: OK")
 
+# a tilting box narrows: the pair search stops when half its width falls below its reach
+add_test(NAME error:lub-tilted-width
+         COMMAND lmp -log none -echo none -in ${INPUTS}/in.lees-edwards -var data ${INPUTS}/data.two-disks
+                 -var lub yes -var lubextra "sc 0.7" -var gdot 1.0 -var nrun 400)
+string(CONCAT _narrow "ERROR: Fix lubricate/split: two radii plus the interaction range \\(2.7\\) exceed "
+       "half the periodic box width 5.39644 in dimension 1 at step 244")
+set_tests_properties(error:lub-tilted-width PROPERTIES PASS_REGULAR_EXPRESSION "${_narrow}")
+
 # ---- Lees-Edwards shear (fix deform remap v): Einstein viscosity and spin of a disk,
 # invariance under a shift across the boundary, a disk crossing it, a lubricated pair
 # across it on 1, 2 and 4 ranks (unittest/check_lees_edwards.py)

@@ -158,13 +158,18 @@ void ComputeHydrocluster::init()
   find_members();
   double rmax = 0.0;
   for (int ib : solids) rmax = MAX(rmax, rigid->radius_of(ib));
-  const double reach = 2.0 * rmax + (gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax);
-  const SDPD::PeriodicBox box = rigid->periodic_box();
-  for (int d = 0; d < domain->dimension; d++)
-    if (domain->periodicity[d] && reach >= 0.5 * box.width(d))
-      error->all(FLERR, "Compute {}: two radii plus the threshold ({}) exceed half the periodic box "
-                 "width {} in dimension {}", STYLE, reach, box.width(d), d + 1);
+  search_reach = 2.0 * rmax + (gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax);
+  check_box_width(rigid->periodic_box());
   last_step = -1;
+}
+
+void ComputeHydrocluster::check_box_width(const SDPD::PeriodicBox &box) const
+{
+  const int d = SDPD::too_narrow_dimension(box, search_reach);
+  if (d >= 0)
+    error->all(FLERR, "Compute {}: two radii plus the threshold ({}) exceed half the periodic box "
+               "width {:.6g} in dimension {} at step {}", STYLE, search_reach, box.width(d), d + 1,
+               update->ntimestep);
 }
 
 double ComputeHydrocluster::threshold(int a, int b) const
@@ -194,7 +199,9 @@ void ComputeHydrocluster::cluster()
   for (int ib : solids) rmax = MAX(rmax, radius[ib]);
   SDPD::DisjointSets sets(nsolid);
   const double range = gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax;
-  SDPD::for_each_near_pair(rigid->periodic_box(), solids, x, radius, range,
+  const SDPD::PeriodicBox box = rigid->periodic_box();
+  check_box_width(box);
+  SDPD::for_each_near_pair(box, solids, x, radius, range,
                            [&](int a, int b, const double *, double gap) {
                              if (gap < threshold(a, b)) sets.unite(index[a], index[b]);
                            });

@@ -268,12 +268,8 @@ void FixLubricateSplit::init()
   rep_cut = (f0 > 0.0 && tau_inv > 0.0) ? rep_cut_factor * tau_inv : 0.0;
 
   // pairs are found by minimum image: the range must stay below half the box
-  const double reach = 2.0 * radius_max + MAX(lubrication_range(), rep_cut);
-  const SDPD::PeriodicBox box = rigid->periodic_box();
-  for (int d = 0; d < dim; d++)
-    if (domain->periodicity[d] && reach >= 0.5 * box.width(d))
-      error->all(FLERR, "Fix {}: two radii plus the interaction range ({}) exceed half the periodic "
-                 "box width {} in dimension {}", STYLE, reach, box.width(d), d + 1);
+  search_reach = 2.0 * radius_max + MAX(lubrication_range(), rep_cut);
+  check_box_width(rigid->periodic_box());
 
   v_start.assign(SOLID_DOF * nbody, 0.0);
   v_fine = v_coarse = v_trial = step_kick = v_start;
@@ -283,6 +279,15 @@ void FixLubricateSplit::init()
   substeps_total = passes_total = substeps_at_pass_max = 0;
   stage_time = 0.0;
   warned_max = warned_passes = false;
+}
+
+void FixLubricateSplit::check_box_width(const SDPD::PeriodicBox &box) const
+{
+  const int d = SDPD::too_narrow_dimension(box, search_reach);
+  if (d >= 0)
+    error->all(FLERR, "Fix {}: two radii plus the interaction range ({}) exceed half the periodic "
+               "box width {:.6g} in dimension {} at step {}", STYLE, search_reach, box.width(d), d + 1,
+               update->ntimestep);
 }
 
 /* ----------------------------------------------------------------------
@@ -301,6 +306,7 @@ void FixLubricateSplit::find_pairs()
   double **x = rigid->body_center();
 
   const SDPD::PeriodicBox box = rigid->periodic_box();
+  check_box_width(box);
   auto add_pair = [&](int a, int b, const double e[3], double gap) {
     if (gap <= 0.0)
       error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g}) at step {}", STYLE,

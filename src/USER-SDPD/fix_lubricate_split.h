@@ -86,6 +86,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   std::vector<double> inv_mass;
   double rep_cut;                     // repulsion range in gap
   double radius_max;
+  double search_reach = 0.0;          // two radii plus the larger range: below half the box width
 
   int sweep_exp;    // current m: 2^m sweeps
   std::vector<NearPair> pairs;         // within the search range (last find_pairs)
@@ -114,6 +115,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   bool warned_passes;
 
   void find_pairs();
+  void check_box_width(const SDPD::PeriodicBox &box) const;
   void solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j);
   void spread_kick();
   const double *kick_of(int nsub);
