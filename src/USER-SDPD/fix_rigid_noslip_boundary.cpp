@@ -359,9 +359,8 @@ void FixRigidNoslipBoundary::compute_forces_and_torques()
 
 void FixRigidNoslipBoundary::setup(int vflag)
 {
-  shift_atom_velocities(-1.0);
   FixRigid::setup(vflag);    // sums the body forces itself, not through the function above
-  shift_atom_velocities(1.0);
+  shift_atom_velocities(1.0);    // set_v() set them in the centre's image
   if (stage) stage->body_forces();
   v_init(vflag);    // drops fix rigid's constraint virial of setup
   if (evflag) tally_virial();

@@ -71,30 +71,32 @@ void FixRigidNoslipBoundary::shift_atom_velocities(double sign)
 // fix rigid's init() sums each body's momentum and angular momentum from
 // the atom velocities as LAMMPS holds them, each in the image the atom sits
 // in, and before fix deform's init() has set the box rates. In setup, with
-// the rates set, this adds what the atoms outside their centre's image lack
-// in the centre's frame, -dv each: the layer's velocity P/M and angular
-// velocity I^-1 L of those differences (both are linear in the velocities).
+// the rates set and the atoms' images final, the bodies with atoms outside
+// their centre's image take their velocity P/M and angular velocity I^-1 L
+// (the layer's, as fix rigid's) from the atom velocities in the centre's image.
 void FixRigidNoslipBoundary::correct_body_velocities()
 {
   if (!shear_images()) return;
-  enum { MASS, P, L = 4, INERTIA = 7, NSUM = 13 };    // INERTIA: xx yy zz xy yz xz
+  enum { MASS, P, L = 4, INERTIA = 7, OUTSIDE = 13, NSUM = 14 };    // INERTIA: xx yy zz xy yz xz
   std::vector<double> local(NSUM * nbody, 0.0), sum(NSUM * nbody, 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
     const int ib = body[i];
     if (ib < 0) continue;
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    double unwrap[3], r[3], dv[3], w[3], rw[3];
+    double unwrap[3], r[3], dv[3], p[3], rp[3];
     domain->unmap(atom->x[i], xcmimage[i], unwrap);
     MathExtra::sub3(unwrap, xcm[ib], r);
     atom_image_velocity(i, dv);
-    MathExtra::scale3(-m, dv, w);
-    MathExtra::cross3(r, w, rw);
+    MathExtra::sub3(atom->v[i], dv, p);
+    MathExtra::scale3(m, p);
+    MathExtra::cross3(r, p, rp);
     double *b = &local[NSUM * ib];
     const double r2 = MathExtra::lensq3(r);
     b[MASS] += m;
+    b[OUTSIDE] += MathExtra::lensq3(dv) > 0.0 ? 1.0 : 0.0;
     for (int d = 0; d < 3; d++) {
-      b[P + d] += w[d];
-      b[L + d] += rw[d];
+      b[P + d] += p[d];
+      b[L + d] += rp[d];
       b[INERTIA + d] += m * (r2 - r[d] * r[d]);
     }
     b[INERTIA + 3] -= m * r[0] * r[1];
@@ -104,18 +106,19 @@ void FixRigidNoslipBoundary::correct_body_velocities()
   MPI_Allreduce(local.data(), sum.data(), NSUM * nbody, MPI_DOUBLE, MPI_SUM, world);
   for (int ib = 0; ib < nbody; ib++) {
     const double *b = &sum[NSUM * ib];
-    if (is_wall[ib] || b[MASS] <= 0.0) continue;
-    if (MathExtra::lensq3(b + P) == 0.0 && MathExtra::lensq3(b + L) == 0.0) continue;
-    for (int d = 0; d < 3; d++) vcm[ib][d] += b[P + d] / b[MASS];
+    if (is_wall[ib] || b[OUTSIDE] == 0.0 || b[MASS] <= 0.0) continue;
     const double *t = b + INERTIA;
     const double tensor[3][3] = {{t[0], t[3], t[5]}, {t[3], t[1], t[4]}, {t[5], t[4], t[2]}};
-    double dw[3] = {0.0, 0.0, 0.0};
+    double w[3] = {0.0, 0.0, 0.0};
     if (domain->dimension == 2) {
-      dw[2] = t[2] > 0.0 ? b[L + 2] / t[2] : 0.0;
-    } else if (MathExtra::mldivide3(tensor, b + L, dw)) {
-      continue;    // a singular layer (a plane): no rotation to correct
+      w[2] = t[2] > 0.0 ? b[L + 2] / t[2] : 0.0;
+    } else if (MathExtra::mldivide3(tensor, b + L, w)) {
+      continue;    // a singular layer: keep fix rigid's values
     }
-    for (int d = 0; d < 3; d++) omega[ib][d] += dw[d];
+    for (int d = 0; d < 3; d++) {
+      vcm[ib][d] = b[P + d] / b[MASS];
+      omega[ib][d] = w[d];
+    }
     MathExtra::omega_to_angmom(omega[ib], ex_space[ib], ey_space[ib], ez_space[ib], inertia[ib],
                                angmom[ib]);
   }
