@@ -59,6 +59,8 @@ endforeach()
 
 # ---- error messages for bad input (each must be a clear LAMMPS ERROR) -----------
 set(INPUTS ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+# the Lees-Edwards input of validation case bulk_einstein, also used by the tests
+set(LEES_EDWARDS ${SDPD_DIR}/examples/validation/bulk_einstein/in.lees_edwards)
 function(sdpd_error_test name pair coeff regex)
   set(extra ${ARGN})
   add_test(NAME error:${name}
@@ -197,7 +199,7 @@ sdpd_fix_error_test(noshape "molecule wall 1 plane 0 1 0 0"
 sdpd_fix_error_test(triclinic "molecule wall 1 plane 0 1 0 0 wall 2 plane 0 -1 0 -1"
   "Loop time" -var triclinic yes)
 add_test(NAME error:fix-deform-group
-         COMMAND lmp -log none -echo none -in ${INPUTS}/in.lees-edwards -var nrun 10
+         COMMAND lmp -log none -echo none -in ${LEES_EDWARDS} -var nrun 10
                  -var data ${INPUTS}/data.two-disks -var deformgroup fluid)
 set_tests_properties(error:fix-deform-group PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: Fix rigid/noslip-boundary: with fix deform remap v, the solids' atoms must be in the group of fix deform")
@@ -329,16 +331,16 @@ set_tests_properties(compute:hydrocluster PROPERTIES PASS_REGULAR_EXPRESSION "ch
 
 # a tilting box narrows: the pair search stops when half its width falls below its reach
 add_test(NAME error:lub-tilted-width
-         COMMAND lmp -log none -echo none -in ${INPUTS}/in.lees-edwards -var data ${INPUTS}/data.two-disks
+         COMMAND lmp -log none -echo none -in ${LEES_EDWARDS} -var data ${INPUTS}/data.two-disks
                  -var lub yes -var lubextra "sc 0.7" -var gdot 1.0 -var nrun 400)
 string(CONCAT _narrow "ERROR: Fix lubricate/split: two radii plus the interaction range \\(2.7\\) exceed "
        "half the periodic box width 5.39644 in dimension 1 at step 244")
 set_tests_properties(error:lub-tilted-width PROPERTIES PASS_REGULAR_EXPRESSION "${_narrow}")
 
-# ---- Lees-Edwards shear (fix deform remap v): Einstein viscosity and spin of a disk,
-# invariance under a shift across the boundary, a disk crossing it, a lubricated pair
-# across it on 1, 2 and 4 ranks (unittest/check_lees_edwards.py)
-foreach(mode einstein invariance crossing pair)
+# ---- Lees-Edwards shear (fix deform remap v): invariance under a shift across the
+# boundary, a disk crossing it, a lubricated pair across it on 1, 2 and 4 ranks
+# (unittest/check_lees_edwards.py; the Einstein viscosity: validate-quick:bulk_einstein)
+foreach(mode invariance crossing pair)
   add_test(NAME fix:lees-edwards-${mode}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lees_edwards.py ${mode} ${SDPD_DIR}
                    $<TARGET_FILE:lmp> ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/lees-edwards-${mode})

@@ -1,13 +1,9 @@
 #!/usr/bin/python3
 """Lees-Edwards shear (fix deform xy erate ... remap v) with fix rigid/noslip-boundary,
-2D, disks of radius 1 at dx 0.2, eta 1, gdot 0.1 (Re 0.1), 10 x 10 periodic box.
+2D, disks of radius 1 at dx 0.2, eta 1, gdot 0.1 (Re 0.1), 10 x 10 periodic box
+(the Einstein viscosity and the spin of a free disk: validation case bulk_einstein).
 Usage: check_lees_edwards.py MODE TOP LMP INPUTS WORK, MODE one of
 
-  einstein    the viscosity of the fluid alone over one strain period (isotropic
-              yes, beta_max 3) within 0.5 % of its input, and the 2D Einstein coefficient
-              [eta] = (eta_s/eta_f - 1)/phi of one disk (phi = 0.0314) within 5 %
-              of 2 (the next order is O(phi)); the disk's mean spin within 2 % of
-              -gdot/2 (a free disk in simple shear);
   invariance  the same disk at the box centre and across the y boundary (0.4 a
               of it in the image below) follows the same relative motion: the box
               is invariant under a shift in y with the matching velocity shift.
@@ -34,6 +30,7 @@ MODE, TOP, LMP, INPUTS, WORK = sys.argv[1:6]
 sys.path.insert(0, os.path.join(TOP, "tools"))
 from sdpdtools.lammps import mpirun_prefix, thermo_blocks  # noqa: E402
 BUILDER = os.path.join(TOP, "tools", "build_suspension")
+SCRIPT = os.path.join(TOP, "examples", "validation", "bulk_einstein", "in.lees_edwards")
 GDOT, L = 0.1, 10.0
 os.makedirs(WORK, exist_ok=True)
 failed = 0
@@ -59,7 +56,7 @@ def build(name, centres):
 
 def run(name, data, nprocs=1, **var):
     log = os.path.join(WORK, f"log.{name}")
-    cmd = mpirun_prefix(nprocs) + [LMP, "-in", os.path.join(INPUTS, "in.lees-edwards"), "-log", log,
+    cmd = mpirun_prefix(nprocs) + [LMP, "-in", SCRIPT, "-log", log,
                                    "-screen", "none", "-var", "data", data]
     for k, v in var.items():
         cmd += ["-var", k, str(v)]
@@ -67,23 +64,7 @@ def run(name, data, nprocs=1, **var):
     return thermo_blocks(open(log).read())[-1]
 
 
-if MODE == "einstein":
-    # one strain period (10 time units): the fluid lattice's shear returns to its start
-    # the no-slip cap beta_max 3 (with the pair's default 1.5 the coefficient is
-    # 1.87, 6 % low: the cap weakens the traction that makes the stresslet)
-    common = dict(nrun=5000, every=50, pairextra="isotropic yes beta_max 3")
-    fluid = run("fluid", build("fluid", []), solids="no", **common)
-    disk = run("disk", build("disk", [(5, 5)]), **common)
-    eta_f = np.mean(fluid["v_eta"][1:])
-    check("fluid viscosity over one strain period", eta_f, 1.0, 0.005, abs(eta_f - 1) < 0.005)
-    late = disk["Step"] * 0.002 >= 1.0    # after the disk's start-up (a^2/nu = 1)
-    phi = np.pi / L**2
-    intrinsic = (np.mean(disk["v_eta"][late]) / np.mean(fluid["v_eta"][late]) - 1) / phi
-    check("Einstein coefficient (eta_s/eta_f - 1)/phi of a disk, phi 0.0314", intrinsic, 2.0, 0.1,
-          abs(intrinsic - 2) < 0.1)
-    spin = np.mean(disk["v_w"][late])
-    check("mean spin of the free disk / gdot", spin, -0.5, 0.01, abs(spin + 0.5) < 0.01)
-elif MODE == "invariance":
+if MODE == "invariance":
     centre, edge = build("centre", [(5, 5)]), build("edge", [(5, 9.6)])
     diffs = []
     for dt, nrun in ((0.002, 1000), (0.001, 2000)):
