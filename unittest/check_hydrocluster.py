@@ -79,6 +79,15 @@ vector = [3, 4, n / len(sizes), sum(s * s for s in sizes) / n, 0, 9 / n]
 case("periodic", data, [], vector, {1: 2 / n, 2: 2 / n, 3: 3 / n, 4: 4 / n, 5: 0.0},
      {1: 1, 2: 1, 3: 1, 4: 4, 5: 4, 6: 4, 7: 4, 8: 8, 9: 8, 10: 10, 11: 11})
 
+# no walls: a column of five disks joined to its own image through the y boundary
+# (gaps 0.04, box height 10.2) wraps around the box and spans it; in a box 0.2 higher
+# the gap through the boundary is 0.24 and the same column does not
+column = [(3.0, 1.0 + 2.04 * k) for k in range(5)]
+data = build("wrapping", (6, 10.2), column)
+case("wrapping", data, [], [1, 5, 5, 5, 1, 1], {5: 1.0}, {1: 1, 3: 1, 5: 1})
+data = build("not-wrapping", (6, 10.4), column)
+case("not-wrapping", data, [], [1, 5, 5, 5, 0, 1], {5: 1.0}, {1: 1, 3: 1, 5: 1})
+
 # channel 6 x 8.2 with walls at y = 0 and 8.2: four disks in a column, all gaps 0.04
 column = [(3.0, 1.04), (3.0, 3.08), (3.0, 5.12), (3.0, 7.16)]
 walls = ["-var", "bnd", "f", "-var", "walls", "wall 1 plane 0 1 0 0.0 wall 2 plane 0 -1 0 -8.2"]

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <set>
@@ -146,18 +147,45 @@ TEST(BodyPairs, SparseBoxKeepsTheGridSmall)
   EXPECT_EQ(found, expect);
 }
 
-TEST(BodyPairs, DisjointSets)
+// union-find: clusters and their sizes; a cluster joined to its own periodic
+// image wraps around the box (a chain through the boundary along y, also in a
+// tilted box, where the image above is shifted along x), a ring around a
+// corner of the box across both boundaries does not
+TEST(BodyPairs, WrappingSets)
 {
-  SDPD::DisjointSets s(7);
-  s.unite(0, 1);
-  s.unite(2, 3);
-  s.unite(1, 3);
-  s.unite(5, 6);
-  EXPECT_EQ(s.find(0), s.find(2));
-  EXPECT_NE(s.find(0), s.find(4));
-  EXPECT_EQ(s.size[s.find(3)], 4);
-  EXPECT_EQ(s.size[s.find(6)], 2);
-  EXPECT_EQ(s.size[s.find(4)], 1);
+  SDPD::PeriodicBox box{{0.0, 0.0, 0.0}, {10.0, 10.0, 1.0}, {true, true, false}, 2};
+  auto link = [&](SDPD::WrappingSets &s, const std::vector<std::array<double, 2>> &p, int a, int b) {
+    double d[3] = {p[a][0] - p[b][0], p[a][1] - p[b][1], 0.0};
+    box.minimum_image(d);
+    s.unite(a, b, d, box);
+  };
+  // 0-3: a chain along y through the boundary; 4-7: a ring around the corner; 8, 9: a pair; 10 alone
+  const std::vector<std::array<double, 2>> p = {{5.0, 0.5}, {5.0, 3.5}, {5.0, 6.5}, {5.0, 9.5},
+                                                {9.0, 9.0}, {1.0, 9.0}, {1.0, 1.0}, {9.0, 1.0},
+                                                {3.0, 3.0}, {3.5, 3.0}, {7.0, 5.0}};
+  SDPD::WrappingSets s(11);
+  for (auto ab : {std::array<int, 2>{0, 1}, {1, 2}, {2, 3}, {4, 5}, {5, 6}, {6, 7}, {8, 9}}) link(s, p, ab[0], ab[1]);
+  EXPECT_EQ(s.size(0), 4);
+  EXPECT_EQ(s.wraps(0), 0u);    // an open chain so far
+  link(s, p, 3, 0);             // closes through the boundary along y
+  EXPECT_EQ(s.wraps(2), 2u);
+  link(s, p, 7, 4);             // closes the ring
+  EXPECT_EQ(s.size(6), 4);
+  EXPECT_EQ(s.wraps(6), 0u);
+  EXPECT_EQ(s.find(8), s.find(9));
+  EXPECT_NE(s.find(8), s.find(0));
+  EXPECT_EQ(s.size(10), 1);
+  EXPECT_EQ(s.wraps(10), 0u);
+
+  // tilted by xy = 2: the chain k (0.5, 2.5), k = 0..3, meets the image of 0 at b = (2, 10)
+  box.tilt[2] = 2.0;
+  const std::vector<std::array<double, 2>> q = {{1.0, 1.0}, {1.5, 3.5}, {2.0, 6.0}, {2.5, 8.5}};
+  SDPD::WrappingSets t(4);
+  for (int k = 0; k < 3; k++) link(t, q, k + 1, k);
+  EXPECT_EQ(t.wraps(0), 0u);
+  link(t, q, 0, 3);
+  EXPECT_EQ(t.wraps(0), 2u);
+  EXPECT_EQ(t.size(3), 4);
 }
 
 // ---- tilted (triclinic) boxes, as in Lees-Edwards shear -------------------

@@ -197,13 +197,16 @@ void ComputeHydrocluster::cluster()
 
   double rmax = 0.0;
   for (int ib : solids) rmax = MAX(rmax, radius[ib]);
-  SDPD::DisjointSets sets(nsolid);
+  SDPD::WrappingSets sets(nsolid);
   const double range = gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax;
   const SDPD::PeriodicBox box = rigid->periodic_box();
   check_box_width(box);
   SDPD::for_each_near_pair(box, solids, x, radius, range,
-                           [&](int a, int b, const double *, double gap) {
-                             if (gap < threshold(a, b)) sets.unite(index[a], index[b]);
+                           [&](int a, int b, const double *e, double gap) {
+                             if (gap >= threshold(a, b)) return;
+                             const double dist = radius[a] + radius[b] + gap;
+                             const double d[3] = {dist * e[0], dist * e[1], dist * e[2]};
+                             sets.unite(index[a], index[b], d, box);
                            });
 
   // wall contacts: a bit per wall index (up to 32 walls) on each cluster root
@@ -233,7 +236,7 @@ void ComputeHydrocluster::cluster()
     const int root = sets.find(k);
     label[solids[k]] = (int) smallest[root];
     if (root != k) continue;
-    const int size = sets.size[root];
+    const int size = sets.size(root);
     nroots++;
     distribution[size] += size;
     sum_sq += (double) size * size;
@@ -242,8 +245,10 @@ void ComputeHydrocluster::cluster()
       nclusters++;
       in_clusters += size;
     }
-    // touching two different walls
-    if (touches[root] & (touches[root] - 1u)) spanning = true;
+    // touching two different walls; without walls, joined to its own image
+    // along y (wrapping around the periodic box across the shear gradient)
+    if (walls.empty() ? (sets.wraps(root) & 2u) != 0 : (touches[root] & (touches[root] - 1u)) != 0)
+      spanning = true;
   }
   for (auto &p : distribution) p /= MAX(nsolid, 1);
 

@@ -82,6 +82,15 @@ struct PeriodicBox {
     return 1.0 / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
   }
 
+  // the lattice vector nearest to the displacement d, as counts n of box vectors
+  void image_of(const double d[3], int n[3]) const
+  {
+    const double p[3] = {lo[0] + d[0], lo[1] + d[1], lo[2] + d[2]};
+    double f[3];
+    fraction(p, f);
+    for (int k = 0; k < 3; k++) n[k] = k < dim && periodic[k] ? (int) std::lround(f[k]) : 0;
+  }
+
   // the wave vector 2 pi sum_d n_d grad f_d of wave numbers n (a reciprocal lattice vector)
   void wave_vector(const int n[3], double k[3]) const
   {
@@ -238,27 +247,57 @@ void for_each_solid_near_point(const CentreGrid &grid, const PeriodicBox &box,
   });
 }
 
-// Union-find with path halving and union by size
-struct DisjointSets {
-  std::vector<int> parent, size;
-  explicit DisjointSets(int n) : parent(n), size(n, 1)
+// Union-find (union by size, path compression) that also keeps each solid's displacement from its root in the
+// cluster's unwrapped frame, so that a cluster joined to its own periodic
+// image (a pair whose minimum-image displacement disagrees with the path
+// through the cluster by a lattice vector) is seen: it wraps around the box
+// along the dimensions of that lattice vector (bit d of wraps(root)).
+class WrappingSets {
+ public:
+  explicit WrappingSets(int n) : parent_(n), size_(n, 1), wraps_(n, 0u), offset_(3 * (size_t) n, 0.0)
   {
-    for (int i = 0; i < n; i++) parent[i] = i;
+    for (int i = 0; i < n; i++) parent_[i] = i;
   }
   int find(int i)
   {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
+    const int p = parent_[i];
+    if (p == i) return i;
+    const int root = find(p);    // union by size keeps the depth logarithmic
+    for (int d = 0; d < 3; d++) offset_[3 * i + d] += offset_[3 * p + d];
+    parent_[i] = root;
+    return root;
   }
-  void unite(int a, int b)
+  int size(int i) { return size_[find(i)]; }
+  unsigned wraps(int i) { return wraps_[find(i)]; }
+  // a and b are near, with the displacement x_a - x_b = d (minimum image)
+  void unite(int a, int b, const double d[3], const PeriodicBox &box)
   {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    if (size[a] < size[b]) std::swap(a, b);
-    parent[b] = a;
-    size[a] += size[b];
+    int ra = find(a), rb = find(b);
+    const double *oa = &offset_[3 * a], *ob = &offset_[3 * b];
+    if (ra == rb) {
+      const double mismatch[3] = {oa[0] - ob[0] - d[0], oa[1] - ob[1] - d[1], oa[2] - ob[2] - d[2]};
+      int n[3];
+      box.image_of(mismatch, n);
+      for (int k = 0; k < 3; k++)
+        if (n[k] != 0) wraps_[ra] |= 1u << k;
+      return;
+    }
+    // root rb goes under ra (or the other way, then with the opposite displacement)
+    double shift[3] = {oa[0] - d[0] - ob[0], oa[1] - d[1] - ob[1], oa[2] - d[2] - ob[2]};
+    if (size_[ra] < size_[rb]) {
+      std::swap(ra, rb);
+      for (double &c : shift) c = -c;
+    }
+    parent_[rb] = ra;
+    for (int k = 0; k < 3; k++) offset_[3 * rb + k] = shift[k];
+    size_[ra] += size_[rb];
+    wraps_[ra] |= wraps_[rb];
   }
+
+ private:
+  std::vector<int> parent_, size_;
+  std::vector<unsigned> wraps_;
+  std::vector<double> offset_;    // 3 per solid: its position minus its parent's
 };
 
 }    // namespace SDPD
