@@ -190,7 +190,7 @@ TEST(Lubrication, ImageVelocityEntersTheModeVelocity)
   const double ma = 2.0, mb = 5.0, k = 37.0;
   const double ima[4] = {1 / ma, 1 / ma, 1 / ma, 1 / ma}, imb[4] = {1 / mb, 1 / mb, 1 / mb, 1 / mb};
   SDPD::PairMode squeeze = SDPD::squeeze_mode(0, 1, e);
-  SDPD::add_image_velocity(squeeze, dv);
+  SDPD::set_image_velocity(squeeze, dv);
   auto relative = [&]() { return (va[0] - vb[0] - dv[0]) * e[0] + (va[1] - vb[1] - dv[1]) * e[1]; };
   const double u0 = relative(), p0x = ma * va[0] + mb * vb[0];
   EXPECT_NEAR(SDPD::explicit_mode(squeeze, k, va, vb), -k * u0, 1e-13);

@@ -159,17 +159,8 @@ void ComputeHydrocluster::init()
   double rmax = 0.0;
   for (int ib : solids) rmax = MAX(rmax, rigid->radius_of(ib));
   search_reach = 2.0 * rmax + (gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax);
-  check_box_width(rigid->periodic_box());
+  rigid->check_search_reach(search_reach, "Compute", STYLE, "the threshold");
   last_step = -1;
-}
-
-void ComputeHydrocluster::check_box_width(const SDPD::PeriodicBox &box) const
-{
-  const int d = SDPD::too_narrow_dimension(box, search_reach);
-  if (d >= 0)
-    error->all(FLERR, "Compute {}: two radii plus the threshold ({}) exceed half the periodic box "
-               "width {:.6g} in dimension {} at step {}", STYLE, search_reach, box.width(d), d + 1,
-               update->ntimestep);
 }
 
 double ComputeHydrocluster::threshold(int a, int b) const
@@ -199,8 +190,8 @@ void ComputeHydrocluster::cluster()
   for (int ib : solids) rmax = MAX(rmax, radius[ib]);
   SDPD::WrappingSets sets(nsolid);
   const double range = gap_absolute > 0.0 ? gap_absolute : gap_factor * rmax;
+  rigid->check_search_reach(search_reach, "Compute", STYLE, "the threshold");
   const SDPD::PeriodicBox box = rigid->periodic_box();
-  check_box_width(box);
   SDPD::for_each_near_pair(box, solids, x, radius, range,
                            [&](int a, int b, const double *e, double gap) {
                              if (gap >= threshold(a, b)) return;

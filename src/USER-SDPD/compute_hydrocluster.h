@@ -20,10 +20,6 @@ ComputeStyle(hydrocluster,ComputeHydrocluster);
 #include <string>
 #include <vector>
 
-namespace SDPD {
-struct PeriodicBox;
-}
-
 namespace LAMMPS_NS {
 
 class ComputeHydrocluster : public Compute {
@@ -60,7 +56,6 @@ class ComputeHydrocluster : public Compute {
 
   void find_members();
   double search_reach = 0.0;    // two radii plus the threshold: below half the box width
-  void check_box_width(const SDPD::PeriodicBox &box) const;
   void cluster();
   double threshold(int a, int b) const;
 };

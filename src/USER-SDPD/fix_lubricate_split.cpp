@@ -269,7 +269,7 @@ void FixLubricateSplit::init()
 
   // pairs are found by minimum image: the range must stay below half the box
   search_reach = 2.0 * radius_max + MAX(lubrication_range(), rep_cut);
-  check_box_width(rigid->periodic_box());
+  rigid->check_search_reach(search_reach, "Fix", STYLE, "the interaction range");
 
   v_start.assign(SOLID_DOF * nbody, 0.0);
   v_fine = v_coarse = v_trial = step_kick = v_start;
@@ -279,15 +279,6 @@ void FixLubricateSplit::init()
   substeps_total = passes_total = substeps_at_pass_max = 0;
   stage_time = 0.0;
   warned_max = warned_passes = false;
-}
-
-void FixLubricateSplit::check_box_width(const SDPD::PeriodicBox &box) const
-{
-  const int d = SDPD::too_narrow_dimension(box, search_reach);
-  if (d >= 0)
-    error->all(FLERR, "Fix {}: two radii plus the interaction range ({}) exceed half the periodic "
-               "box width {:.6g} in dimension {} at step {}", STYLE, search_reach, box.width(d), d + 1,
-               update->ntimestep);
 }
 
 /* ----------------------------------------------------------------------
@@ -305,15 +296,17 @@ void FixLubricateSplit::find_pairs()
   const int nbody = rigid->body_count();
   double **x = rigid->body_center();
 
+  rigid->check_search_reach(search_reach, "Fix", STYLE, "the interaction range");
   const SDPD::PeriodicBox box = rigid->periodic_box();
-  check_box_width(box);
   auto add_pair = [&](int a, int b, const double e[3], double gap) {
     if (gap <= 0.0)
       error->all(FLERR, "Fix {}: solids {} and {} overlap (gap {:.6g}) at step {}", STYLE,
                  rigid->body_id(a), rigid->body_id(b), gap, update->ntimestep);
     min_gap = MIN(min_gap, gap);
-    NearPair p{a, b, {e[0], e[1], e[2]}, gap, {0.0, 0.0, 0.0}};
-    if (!rigid->is_plane_wall(b)) {
+    const bool wall = rigid->is_plane_wall(b);
+    const double dist = rigid->radius_of(a) + gap + (wall ? 0.0 : rigid->radius_of(b));
+    NearPair p{a, b, {e[0], e[1], e[2]}, gap, {0.0, 0.0, 0.0}, {dist * e[0], dist * e[1], dist * e[2]}};
+    if (!wall) {
       // the velocity of the image of b that the pair search took
       double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
       int image[3];
@@ -429,10 +422,9 @@ void FixLubricateSplit::collect_modes()
     const double allowed = gap_tol * p.gap / dt;
     const bool wall = rigid->is_plane_wall(p.b);
     const double ra = rigid->radius_of(p.a), rb = wall ? -1.0 : rigid->radius_of(p.b);
-    const double dist = ra + p.gap + (wall ? 0.0 : rb);
     auto add_mode = [&](SDPD::PairMode m, double c) {
-      SDPD::add_image_velocity(m, p.dv);
-      modes.push_back(ModeTerm{m, c, allowed, {dist * p.e[0], dist * p.e[1], dist * p.e[2]}});
+      SDPD::set_image_velocity(m, p.dv);
+      modes.push_back(ModeTerm{m, c, allowed, {p.lever[0], p.lever[1], p.lever[2]}});
     };
     if (p.gap < sc_used)
       add_mode(SDPD::squeeze_mode(p.a, p.b, p.e),
@@ -656,10 +648,7 @@ void FixLubricateSplit::body_forces()
         fcm[p.a][d] += f * p.e[d];
         fcm[p.b][d] -= f * p.e[d];
       }
-      const bool wall = rigid->is_plane_wall(p.b);
-      const double dist = rigid->radius_of(p.a) + p.gap + (wall ? 0.0 : rigid->radius_of(p.b));
-      const double r[3] = {dist * p.e[0], dist * p.e[1], dist * p.e[2]};
-      add_virial(r, f * p.e[0], f * p.e[1], f * p.e[2], rep_virial);
+      add_virial(p.lever, f * p.e[0], f * p.e[1], f * p.e[2], rep_virial);
     }
   }
   // the spin entry's generalized force is T_z/a

@@ -39,12 +39,14 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
 
  private:
   // a pair of solids near contact: b may be a wall; e points from b to a
-  // (b's nearest image), whose velocity is V_b + dv (Lees-Edwards shear)
+  // (b's nearest image), whose velocity is V_b + dv (Lees-Edwards shear);
+  // lever runs from b (its image's centre, or the wall plane) to a's centre
   struct NearPair {
     int a, b;
     double e[3];
     double gap;
     double dv[3];
+    double lever[3];
   };
 
   // one resisted mode of a lubricated pair (the squeeze, and in 2D with
@@ -53,7 +55,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
     SDPD::PairMode mode;
     double c;
     double allowed;    // converged change of its velocity over a step (gap_tol gap/dt)
-    double lever[3];   // from b (its image, or the wall plane) to a's centre, for the virial
+    double lever[3];   // its pair's (NearPair::lever), for the virial
   };
 
   std::string rigid_id;
@@ -115,7 +117,6 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   bool warned_passes;
 
   void find_pairs();
-  void check_box_width(const SDPD::PeriodicBox &box) const;
   void solve_implicit(int nsweep, std::vector<double> &v, std::vector<double> &j);
   void spread_kick();
   const double *kick_of(int nsub);

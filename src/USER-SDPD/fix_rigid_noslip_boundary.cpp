@@ -428,6 +428,16 @@ double FixRigidNoslipBoundary::wall_distance(int ib, const double *p, double n[3
   return dist;
 }
 
+void FixRigidNoslipBoundary::check_search_reach(double reach, const char *kind, const char *style,
+                                                const char *what) const
+{
+  const SDPD::PeriodicBox box = periodic_box();
+  for (int d = 0; d < box.dim; d++)
+    if (box.periodic[d] && reach >= 0.5 * box.width(d))
+      error->all(FLERR, "{} {}: two radii plus {} ({}) exceed half the periodic box width {:.6g} in "
+                 "dimension {} at step {}", kind, style, what, reach, box.width(d), d + 1, update->ntimestep);
+}
+
 SDPD::PeriodicBox FixRigidNoslipBoundary::periodic_box() const
 {
   SDPD::PeriodicBox box;

@@ -87,6 +87,11 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   double wall_distance(int ib, const double *p, double n[3]) const;
   // the simulation box for the pair search between body centres (tilted if triclinic)
   SDPD::PeriodicBox periodic_box() const;
+  // error (naming the command, e.g. "Fix" "lubricate/split") unless a pair
+  // search of reach (two radii plus the range, named what) fits in the box's
+  // minimum image: reach below half of every periodic face width (a box
+  // tilting in Lees-Edwards shear narrows: check every search)
+  void check_search_reach(double reach, const char *kind, const char *style, const char *what) const;
   // the velocity of the periodic image n (box vectors) of a point relative
   // to the point: in Lees-Edwards shear (fix deform remap v) the images move
   // with the box's rate of change; zero otherwise

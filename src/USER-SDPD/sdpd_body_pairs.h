@@ -104,16 +104,6 @@ struct PeriodicBox {
   }
 };
 
-// The first periodic dimension across which the box is at most twice reach
-// wide (then the minimum image can miss pairs closer than reach), or -1.
-// A sheared (tilting) box narrows as it tilts: check it at every search.
-inline int too_narrow_dimension(const PeriodicBox &box, double reach)
-{
-  for (int d = 0; d < box.dim; d++)
-    if (box.periodic[d] && reach >= 0.5 * box.width(d)) return d;
-  return -1;
-}
-
 // A cell list of the centres of the listed solids, cells at least reach wide
 // (one cell along a dimension shorter than three reaches)
 class CentreGrid {

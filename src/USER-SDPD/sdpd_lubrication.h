@@ -124,7 +124,7 @@ struct PairMode {
 };
 
 // the image velocity dV of b (3 components) into the mode's u0
-inline void add_image_velocity(PairMode &m, const double dv[3])
+inline void set_image_velocity(PairMode &m, const double dv[3])
 {
   m.u0 = m.jb[0] * dv[0] + m.jb[1] * dv[1] + m.jb[2] * dv[2];
 }
