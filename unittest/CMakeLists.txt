@@ -348,6 +348,13 @@ foreach(mode invariance crossing pair)
                        PASS_REGULAR_EXPRESSION "check_lees_edwards ${mode}: OK" FAIL_REGULAR_EXPRESSION "FAIL")
 endforeach()
 
+# ---- compute stress/atom sums to the global virial, lubrication and repulsion included
+add_test(NAME fix:stress-atom
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stress_atom.py ${SDPD_DIR} $<TARGET_FILE:lmp>
+                 ${INPUTS} ${CMAKE_CURRENT_BINARY_DIR}/stress-atom)
+set_tests_properties(fix:stress-atom PROPERTIES PASS_REGULAR_EXPRESSION "check_stress_atom: OK"
+                     FAIL_REGULAR_EXPRESSION "FAIL")
+
 # ---- tools/shear_report and tools/shear_sweep on a tiny run; clear errors on bad input
 add_test(NAME tools:shear
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_shear_tools.sh ${SDPD_DIR} $<TARGET_FILE:lmp>

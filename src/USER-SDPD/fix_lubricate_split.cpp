@@ -275,6 +275,11 @@ void FixLubricateSplit::init()
   v_fine = v_coarse = v_trial = step_kick = v_start;
   j_fine = j_coarse = j_trial = v_start;
   prescribed_force.assign(SOLID_DOF * nbody, 0.0);
+  // kept over runs: the setup of the next run reports the last step's virial
+  if (lub_virial.size() != 6 * static_cast<size_t>(nbody)) {
+    lub_virial.assign(6 * nbody, 0.0);
+    rep_virial.assign(6 * nbody, 0.0);
+  }
   steps = sweeps_total = steps_at_max = 0;
   substeps_total = passes_total = substeps_at_pass_max = 0;
   stage_time = 0.0;
@@ -352,7 +357,7 @@ void FixLubricateSplit::velocity_stage()
   ScopedTimer timer(stage_time);
   steps++;
   std::fill(prescribed_force.begin(), prescribed_force.end(), 0.0);
-  std::fill(lub_virial, lub_virial + 6, 0.0);
+  std::fill(lub_virial.begin(), lub_virial.end(), 0.0);
   // the positions are those of the last body_forces() (end of the previous
   // step, or setup): reuse its pairs
   if (search_step != update->ntimestep - 1) find_pairs();
@@ -381,25 +386,28 @@ void FixLubricateSplit::velocity_stage()
   // each mode's force on a, lambda ja / dt, at the lever from b to a
   const size_t tail = prescribed_force.size();
   for (size_t k = 0; k < modes.size(); k++) {
-    const double *ja = modes[k].mode.ja, *r = modes[k].lever, lambda = j_fine[tail + k] / dt;
-    add_virial(r, lambda * ja[0], lambda * ja[1], lambda * ja[2], lub_virial);
+    const SDPD::PairMode &m = modes[k].mode;
+    const double *r = modes[k].lever, lambda = j_fine[tail + k] / dt;
+    add_virial(m.a, m.b, r, lambda * m.ja[0], lambda * m.ja[1], lambda * m.ja[2], lub_virial);
   }
 }
 
-// r (x) F into v (xx yy zz xy xz yz, LAMMPS's order; xy = r_x F_y)
-void FixLubricateSplit::add_virial(const double r[3], double fx, double fy, double fz, double v[6])
+// half of r (x) F to each of bodies a and b in v (6 per body: xx yy zz xy xz
+// yz, LAMMPS's order; xy = r_x F_y), as a pair style splits a pair's virial
+void FixLubricateSplit::add_virial(int a, int b, const double r[3], double fx, double fy, double fz,
+                                   std::vector<double> &v)
 {
-  v[0] += r[0] * fx;
-  v[1] += r[1] * fy;
-  v[2] += r[2] * fz;
-  v[3] += r[0] * fy;
-  v[4] += r[0] * fz;
-  v[5] += r[1] * fz;
+  const double half[6] = {0.5 * r[0] * fx, 0.5 * r[1] * fy, 0.5 * r[2] * fz,
+                          0.5 * r[0] * fy, 0.5 * r[0] * fz, 0.5 * r[1] * fz};
+  for (int k = 0; k < 6; k++) {
+    v[6 * a + k] += half[k];
+    v[6 * b + k] += half[k];
+  }
 }
 
-void FixLubricateSplit::add_pair_virial(double *v) const
+void FixLubricateSplit::add_body_virials(double *v) const
 {
-  for (int k = 0; k < 6; k++) v[k] += lub_virial[k] + rep_virial[k];
+  for (size_t k = 0; k < lub_virial.size(); k++) v[k] += lub_virial[k] + rep_virial[k];
 }
 
 double FixLubricateSplit::lubrication_range() const
@@ -637,7 +645,7 @@ void FixLubricateSplit::body_forces()
   find_pairs();
   double **fcm = rigid->body_force();
   n_repelling = 0;
-  std::fill(rep_virial, rep_virial + 6, 0.0);
+  std::fill(rep_virial.begin(), rep_virial.end(), 0.0);
   if (f0 > 0.0) {
     const double tau = 1.0 / tau_inv;
     for (const auto &p : pairs) {
@@ -648,7 +656,7 @@ void FixLubricateSplit::body_forces()
         fcm[p.a][d] += f * p.e[d];
         fcm[p.b][d] -= f * p.e[d];
       }
-      add_virial(p.lever, f * p.e[0], f * p.e[1], f * p.e[2], rep_virial);
+      add_virial(p.a, p.b, p.lever, f * p.e[0], f * p.e[1], f * p.e[2], rep_virial);
     }
   }
   // the spin entry's generalized force is T_z/a

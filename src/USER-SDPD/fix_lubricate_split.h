@@ -31,7 +31,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   void init() override;
   void velocity_stage() override;
   void body_forces() override;
-  void add_pair_virial(double *) const override;
+  void add_body_virials(double *) const override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -104,8 +104,9 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   std::vector<double> step_kick, kick_part;    // SOLID_DOF per body: dt F/M of the step, and a sweep's part
   std::vector<SDPD::CoupledPair> coupled;    // the modes as the sub-step solver takes them
   std::vector<double> held;                  // per mode: its impulse in the sub-step
-  // the virial of the last step's lubrication impulses (/dt) and of the repulsion
-  double lub_virial[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, rep_virial[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  // per body, 6 each (xx yy zz xy xz yz): its half of the virial of its
+  // pairs' lubrication impulses (/dt) in the last step, and of their repulsion
+  std::vector<double> lub_virial, rep_virial;
 
   // output
   bigint steps, sweeps_total, steps_at_max;
@@ -127,7 +128,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
   void accumulate_prescribed(const SDPD::PairMode &m, double impulse, std::vector<double> &j) const;
   double relative_change(const std::vector<double> &fine, const std::vector<double> &coarse) const;
   void adaptive_solve();
-  static void add_virial(const double r[3], double fx, double fy, double fz, double v[6]);
+  static void add_virial(int a, int b, const double r[3], double fx, double fy, double fz, std::vector<double> &v);
 };
 
 }    // namespace LAMMPS_NS

@@ -373,7 +373,8 @@ void FixRigidNoslipBoundary::setup(int vflag)
    internal stress, which carries the forces on its atoms to its centre,
    -sum_b (x_b - X) (x) f_b per atom (quasi-static: the solids' inertia is left
    out, O(Re)), and the stage's pair forces between centres (lubrication,
-   repulsion; global only, the same on every rank, so tallied on rank 0).
+   repulsion; the same on every rank, so the global sum is tallied on rank 0;
+   per atom half of a pair's to each body, spread evenly over its atoms).
    With the pair forces this is the suspension's stress, also across
    periodic boundaries.
 ------------------------------------------------------------------------- */
@@ -391,11 +392,19 @@ void FixRigidNoslipBoundary::tally_virial()
                     -r[0] * f[i][1], -r[0] * f[i][2], -r[1] * f[i][2]};
     v_tally(1, &i, 1.0, vr);
   }
-  if (stage && vflag_global && comm->me == 0) {
-    double pair[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    stage->add_pair_virial(pair);
-    for (int k = 0; k < 6; k++) virial[k] += pair[k];
-  }
+  if (!stage || !(vflag_global || vflag_atom)) return;
+  stage_virial.assign(6 * nbody, 0.0);
+  stage->add_body_virials(stage_virial.data());
+  if (vflag_global && comm->me == 0)
+    for (int ib = 0; ib < nbody; ib++)
+      for (int k = 0; k < 6; k++) virial[k] += stage_virial[6 * ib + k];
+  // per atom: a body's share spread evenly over its atoms
+  if (vflag_atom)
+    for (int i = 0; i < atom->nlocal; i++) {
+      const int ib = body[i];
+      if (ib < 0) continue;
+      for (int k = 0; k < 6; k++) vatom[i][k] += stage_virial[6 * ib + k] / nrigid[ib];
+    }
 }
 
 double FixRigidNoslipBoundary::compute_array(int i, int j)

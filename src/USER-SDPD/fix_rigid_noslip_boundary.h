@@ -54,9 +54,10 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
    public:
     virtual void velocity_stage() = 0;
     virtual void body_forces() = 0;
-    // adds the virial (xx yy zz xy xz yz, r_x F_y for xy) of the stage's pair
-    // forces between bodies in the last step, the same on every rank
-    virtual void add_pair_virial(double *) const {}
+    // adds each body's share of the virial of the stage's pair forces between
+    // bodies in the last step (6 per body: xx yy zz xy xz yz, r_x F_y for
+    // xy), half of each pair's to each of its two bodies; the same on every rank
+    virtual void add_body_virials(double *) const {}
 
    protected:
     ~BodyStage() = default;    // never deleted through this interface
@@ -140,6 +141,7 @@ class FixRigidNoslipBoundary : private NoslipBoundaryArgs, public FixRigid {
   void shift_atom_velocities(double sign);
   void correct_body_velocities();
   void tally_virial();
+  std::vector<double> stage_virial;    // per body, 6: the stage's pair virial (tally_virial)
   bool shear_correction_pending = false;
   void rotate_surface_data();
   void full_solid_mass_and_inertia();
