@@ -715,5 +715,6 @@ double FixLubricateSplit::memory_usage()
 {
   return (double) (pairs.capacity() * sizeof(NearPair)) +
       (double) (modes.capacity() * sizeof(ModeTerm)) +
-      (double) (10 * v_start.size() + explicit_impulse.capacity() + held.capacity()) * sizeof(double);
+      (double) (10 * v_start.size() + explicit_impulse.capacity() + held.capacity() + lub_virial.size() +
+                rep_virial.size()) * sizeof(double);
 }

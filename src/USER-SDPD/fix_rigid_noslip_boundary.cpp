@@ -751,5 +751,6 @@ void *FixRigidNoslipBoundary::extract(const char *name, int &dim)
 
 double FixRigidNoslipBoundary::memory_usage()
 {
-  return FixRigid::memory_usage() + (double) nmax_b * (sizeof(int) + B_NCOL * sizeof(double));
+  return FixRigid::memory_usage() + (double) nmax_b * (sizeof(int) + B_NCOL * sizeof(double)) +
+      (double) stage_virial.capacity() * sizeof(double);
 }
