@@ -79,16 +79,19 @@ def place(wd, count, lx, start, ly=LY):
 
 
 def viscosity_run(work, count, mode, nstrain, skip, nsub=64, tol=1e-3, nprocs=1, lx=16.0, start=0, pb=None,
-                  bpressure="neumann"):
-    """One run (reused when finished); pb and bpressure: the pair's background
-    pressure (None: the input's 0) and boundary pressure"""
+                  bpressure="neumann", beta_max=None):
+    """One run (reused when finished); pb, bpressure and beta_max: the pair's
+    background pressure, boundary pressure and no-slip cap (None: the input's
+    0 and 1.5)"""
     tag = (f"n{count}_{mode}" + (f"{nsub}" if mode == "explicit" else "") + (f"_start{start}" if start else "")
-           + (f"_pb{pb}" if pb is not None else "") + (f"_bpressure{bpressure}" if bpressure != "neumann" else ""))
+           + (f"_pb{pb}" if pb is not None else "") + (f"_bpressure{bpressure}" if bpressure != "neumann" else "")
+           + (f"_beta{beta_max:g}" if beta_max is not None else ""))
     wd = os.path.join(work, tag)
     os.makedirs(wd, exist_ok=True)
     data = place(wd, count, lx, start)
+    extra = ({} if pb is None else dict(pb=pb)) | ({} if beta_max is None else dict(beta_max=beta_max))
     log = run(SCRIPT, wd, dict(data=data, mode=mode, nsub=nsub, tol=tol, nstrain=nstrain, skip=skip,
-                               Lx=lx, bpressure=bpressure, **({} if pb is None else dict(pb=pb))),
+                               Lx=lx, bpressure=bpressure, **extra),
               nprocs=nprocs, reuse=True)
     rows = read_stress(os.path.join(wd, "stress.dat"))
     if not np.all(np.isfinite(rows[:, 2])):
@@ -239,3 +242,83 @@ def pressure_study(work, count=56, nstrain=1.0, skip=0.5):
         print(lines[-1], flush=True)
     with open(os.path.join(results_dir(NAME), "pressure_study.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+# The pair's no-slip cap (session 43): validation case bulk_einstein gives one
+# disk's Einstein coefficient 1.899 with the default beta_max 1.5 and 2.053
+# with 3 (Einstein: 2), and examples/bulk_shear a bulk viscosity 12 % lower
+# with 1.5 at phi 0.29. How much does the cap move M2, and does 3 stay stable?
+# Session 43 (results/beta_max_study.txt, .png; ~75 min of two cores): with 3,
+# eta_r is 1.067 +- 0.018, 1.184 +- 0.029, 1.252 +- 0.029 and 1.165 +- 0.034
+# times that with 1.5 from the same starts at phi 0.295, 0.491, 0.589, 0.687
+# (2.58, 6.16, 10.9, 15.8 against 2.42, 5.21, 8.76, 13.6); every run stable,
+# 68.7 % for 1e5 steps from all three starts. The 1.5 runs reproduce the
+# committed ones of the same starts to the printed digits.
+BETA_STUDY_COUNTS = (24, 40, 48, 56)
+
+
+def beta_max_study(work, caps=(None, 3.0), starts=3, nprocs=1, report_only=False):
+    """results/beta_max_study.txt and .png: eta_r at phi = 0.295 ... 0.687 with
+    the case's cap (None: 1.5) and with beta_max 3, from the same `starts`
+    starts (4 strain units, 7.1 at 68.7 % for 1e5 steps, the case's window),
+    and their paired ratio (mean and standard error over the starts). Each cap
+    can run in its own process (caps=(None,) and caps=(3.0,), ~25 min on one
+    core each); report_only=True then writes the results from the finished
+    runs. A run that blows up is reported as such."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    runs = {}
+    for cap in caps:
+        for n in BETA_STUDY_COUNTS:
+            for k in range(starts):
+                try:
+                    runs[cap, n, k] = viscosity_run(work, n, "implicit", 7.1 if n == 56 else 4.0, 1.5, start=k,
+                                                    nprocs=nprocs, beta_max=cap)
+                except (RuntimeError, subprocess.CalledProcessError, SystemExit) as err:
+                    runs[cap, n, k] = dict(failed=str(err).splitlines()[-1][:200] if str(err) else "failed")
+                print(f"beta_max {cap or 1.5}: {n} disks, start {k}: "
+                      f"{runs[cap, n, k].get('eta_r', runs[cap, n, k].get('failed'))}", flush=True)
+    if not report_only and len(caps) < 2:
+        return runs
+    base, test = caps
+    lines = ["# confined_viscosity (M2): eta_r with the pair's no-slip cap beta_max 1.5 (the case's) and "
+             f"{test:g}, {starts} starts each (the case's starts 0 ... {starts - 1}), splitting, window "
+             "strain 1.5-4 (1.5-7.1 at 68.7 %, 1e5 steps)",
+             "# Rerun: /usr/bin/python3 -c \"from sdpdtools.cases import confined_viscosity as m; "
+             "m.beta_max_study('W', caps=(None,)); m.beta_max_study('W', caps=(3.0,)); "
+             "m.beta_max_study('W', report_only=True)\" (PYTHONPATH=tools; the first two can run side by side)",
+             f"# phi    eta_r(1.5)  +-      eta_r({test:g})  +-      ratio {test:g}/1.5  +-     KD      "
+             f"smallest gap (1.5, {test:g})  steps ({test:g}, fewest)"]
+    table = []
+    for n in BETA_STUDY_COUNTS:
+        a = [runs[base, n, k] for k in range(starts)]
+        b = [runs[test, n, k] for k in range(starts)]
+        phi = n * math.pi / (16.0 * LY)
+        if any("failed" in r for r in a + b):
+            lines.append(f"{phi:.4f} runs failed: " + "; ".join(f"start {k}: {r['failed']}"
+                                                                 for k, r in enumerate(a + b) if "failed" in r))
+            continue
+        ma, sa = mean_and_error([r["eta_r"] for r in a])
+        mb, sb = mean_and_error([r["eta_r"] for r in b])
+        mr, sr = mean_and_error([rb["eta_r"] / ra["eta_r"] for ra, rb in zip(a, b)])
+        table.append((phi, ma, sa, mb, sb, mr, sr))
+        lines.append(f"{phi:.4f} {ma:<11.4g} {sa:<7.2g} {mb:<11.4g} {sb:<7.2g} {mr:<16.4g} {sr:<6.2g} "
+                     f"{krieger_dougherty(phi):<7.4g} {min(r['min_gap'] for r in a):.3g}, "
+                     f"{min(r['min_gap'] for r in b):.3g}  {min(r['steps'] for r in b)}")
+    out_dir = results_dir(NAME)
+    with open(os.path.join(out_dir, "beta_max_study.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    if table:
+        t = np.array(table)
+        fig, ax = plt.subplots(figsize=(5.5, 4.2))
+        ph = np.linspace(0, 0.72, 100)
+        ax.semilogy(ph, krieger_dougherty(ph), "k-", label="Krieger-Dougherty, phimax = pi/4")
+        ax.errorbar(t[:, 0] - 0.004, t[:, 1], yerr=2 * t[:, 2], fmt="o", capsize=3, label="beta_max 1.5")
+        ax.errorbar(t[:, 0] + 0.004, t[:, 3], yerr=2 * t[:, 4], fmt="s", capsize=3, label=f"beta_max {test:g}")
+        ax.set_xlabel("phi")
+        ax.set_ylabel(f"relative viscosity, mean of {starts} starts (2 s.e.)")
+        ax.legend(fontsize=8)
+        save_png(fig, os.path.join(out_dir, "beta_max_study.png"))
+    return runs
