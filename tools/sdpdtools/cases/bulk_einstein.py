@@ -54,7 +54,7 @@ def shear(work, side, disk, beta_max):
     """Thermo of one run: the fluid alone (disk False) or one disk at the centre."""
     name = f"{'disk' if disk else 'fluid'}_L{side:g}" + (f"_beta{beta_max:g}" if disk else "")
     variables = dict(data=data(work, side, disk), gdot=GDOT, dt=DT, nrun=NRUN, every=50,
-                     pairextra=f"isotropic yes beta_max {beta_max:g}")
+                     pairextra="isotropic yes" + (f" beta_max {beta_max:g}" if disk else ""))
     if not disk:
         variables["solids"] = "no"
     return thermo_blocks(run(SCRIPT, os.path.join(work, name), variables, reuse=True))[-1]
@@ -75,6 +75,15 @@ def quick(work, v):
     v.check(NAME + "-quick", r["eta"], 2.0, 6.0, what="[eta] of one disk at phi 0.0314 (beta_max 3)")
     v.check(NAME + "-quick", r["spin"], -0.5, 1.0, what="mean spin of the free disk / gammadot")
     v.check(NAME + "-quick", r["eta_f"], 1.0, 0.5, what="viscosity of the fluid alone over one strain period")
+
+
+def write_intrinsic(path, sides, results):
+    """intrinsic.dat: one row per cap and box side (results: cap -> rows of intrinsic())"""
+    with open(path, "w") as f:
+        f.write("# beta_max L phi [eta] spin/gammadot eta_fluid\n")
+        for beta_max, rows in results.items():
+            for side, r in zip(sides, rows):
+                f.write(f"{beta_max:g} {side:g} {r['phi']:.6f} {r['eta']:.6f} {r['spin']:.6f} {r['eta_f']:.6f}\n")
 
 
 def full(work, v):
@@ -100,11 +109,7 @@ def full(work, v):
           f"({100 * (fits[1.5][1] / 2 - 1):+.1f} %)", flush=True)
 
     out = results_dir(NAME)
-    with open(os.path.join(out, "intrinsic.dat"), "w") as f:
-        f.write("# beta_max L phi [eta] spin/gammadot eta_fluid\n")
-        for beta_max, rows in results.items():
-            for side, r in zip(SIDES, rows):
-                f.write(f"{beta_max:g} {side:g} {r['phi']:.6f} {r['eta']:.6f} {r['spin']:.6f} {r['eta_f']:.6f}\n")
+    write_intrinsic(os.path.join(out, "intrinsic.dat"), SIDES, results)
     fig, ax = plt.subplots(figsize=(6, 4.5))
     grid = np.linspace(0.0, 0.07, 50)
     ax.axhline(2.0, color="k", ls=":", label="Einstein, [eta] = 2 (disks)")

@@ -34,6 +34,7 @@ import numpy as np
 from .. import lattice_viscosity
 from ..lammps import TOP, run, thermo_blocks
 from ..report import results_dir, save_png
+from .bulk_einstein import write_intrinsic
 
 NAME = "bulk_einstein3d"
 SUMMARY = "bulk (Lees-Edwards) shear, 3D: Einstein coefficient 5/2 of dilute spheres, free sphere spin"
@@ -118,11 +119,7 @@ def full(work, v):
           f"({100 * (fits[1.5][0] / EINSTEIN - 1):+.1f} %)", flush=True)
 
     out = results_dir(NAME)
-    with open(os.path.join(out, "intrinsic.dat"), "w") as f:
-        f.write("# beta_max L phi [eta] spin/gammadot eta_fluid\n")
-        for beta_max, rows in results.items():
-            for side, r in zip(SIDES, rows):
-                f.write(f"{beta_max:g} {side:g} {r['phi']:.6f} {r['eta']:.6f} {r['spin']:.6f} {r['eta_f']:.6f}\n")
+    write_intrinsic(os.path.join(out, "intrinsic.dat"), SIDES, results)
     fig, ax = plt.subplots(figsize=(6, 4.5))
     grid = np.linspace(0.0, 0.045, 60)
     ax.axhline(EINSTEIN, color="k", ls=":", label="Einstein, [eta] = 5/2 (spheres)")
