@@ -23,6 +23,10 @@ viscosity is below its input in 3D (form B on the simple cubic lattice at h =
 1.33 dx; there is no isotropy weight in 3D) and [eta] takes the ratio to it
 over the same window; it is checked within 0.5 % of the lattice sums of
 sdpdtools.lattice_viscosity at the runs' strains (0.982 averaged over a period).
+Session 43: with beta_max 3 [eta] is 2.429, 2.437, 2.450 at phi 0.038, 0.019,
+0.0095 and 2.461 at phi -> 0 (-1.6 %; the line in phi gives 2.454); with 1.5
+2.177, 2.184, 2.194 and 2.204 (-11.8 %); the spin 1.1-1.8 % slow; the fluid
+0.98267 against the lattice sums' 0.98260.
 Quick form (in the test suite): L = 4.8 only, half a strain unit (t = 1 ... 5),
 [eta] within 10 % of 5/2. Cost: ~1 h on one core (full), ~3 min (quick).
 """
