@@ -4,7 +4,9 @@
 # fix adds the sliding and pumping corrections of TangentialResistance to the
 # force along the motion and the torques of both disks (doc page, derivation),
 # shifted at the default sc_tangential 0.8 s_c; at a gap between s_c and a
-# larger sc_tangential it adds them alone (no squeeze, no fix without them);
+# larger sc_tangential it adds them alone (no squeeze, no fix without them),
+# and their virial, r_x F_y over the area, to the pressure's xy (the held
+# disks' fluid is the same in both runs; session 41's binary had none);
 # (2) free disks kicked across their line of centres: the momentum of fluid +
 # disks is conserved with the spin taking part in the implicit sweeps, and 2
 # ranks give the run of 1 rank; with one sweep the step's kick spread over the
@@ -56,15 +58,26 @@ errs = {}
 for run, base, sct in cases:
     for k, e in expected(run["v_gap"][-2], sct).items():
         errs[(sct, k)] = (run[k][-1] - base[k][-1], e, abs(run[k][-1] - base[k][-1] - e) / abs(e))
+# the held disks' fluid is the same in both runs, so the virial differs by the
+# modes' r_x F_y: the lever's x from disk 2 to disk 1 (-(2.5 + gap) at the
+# start, when they are level; it stays so as they slide along y) times the
+# extra force on disk 1, over the box's area 10 x 8
+virial = {}
+for run, base, sct in cases:
+    got = (run["c_p[4]"][-1] - base["c_p[4]"][-1]) * 80.0
+    e = -(2.5 + run["v_gap"][0]) * (run["v_F1y"][-1] - base["v_F1y"][-1])
+    virial[sct] = (got, e, abs(got - e) / abs(e))
 drift = (max(np.max(np.abs(free[c] - free[c][0])) for c in ("v_px", "v_py"))
          / math.hypot(free["v_px"][0], free["v_py"][0]))
 def differ(one, other):
     return max(np.max(np.abs(one[c] - other[c])) / np.max(np.abs(one[c])) for c in ("v_gap", "v_T1", "v_T2"))
 ranks, kicks = differ(free, free2), differ(spread, first)
 worst = max(err for _, _, err in errs.values())
-ok = worst < 1e-4 and drift < 1e-12 and ranks < 1e-10 and kicks < 1e-12
+worst_virial = max(err for _, _, err in virial.values())
+ok = worst < 1e-4 and worst_virial < 1e-8 and drift < 1e-12 and ranks < 1e-10 and kicks < 1e-12
 print("tangential: extra force/torques " + ", ".join(
     f"{k[2:]} {got:.8g} vs {e:.8g} (sc_tangential {sct:.3g})" for (sct, k), (got, e, _) in errs.items())
-    + f" (worst rel. error {worst:.2g}); free disks: momentum drift {drift:.2g}, "
+    + f" (worst rel. error {worst:.2g}); their virial xy " + ", ".join(
+    f"{got:.8g} vs r_x F_y {e:.8g}" for got, e, _ in virial.values()) + f" (worst {worst_virial:.2g}); free disks: momentum drift {drift:.2g}, "
     f"2 ranks against 1 {ranks:.2g}; one sweep, kick spread against first {kicks:.2g} ({'PASS' if ok else 'FAIL'})")
 PY

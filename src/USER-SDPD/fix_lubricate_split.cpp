@@ -387,7 +387,7 @@ void FixLubricateSplit::velocity_stage()
   const size_t tail = prescribed_force.size();
   for (size_t k = 0; k < modes.size(); k++) {
     const SDPD::PairMode &m = modes[k].mode;
-    const double *r = modes[k].lever, lambda = j_fine[tail + k] / dt;
+    const double *r = pairs[modes[k].pair].lever, lambda = j_fine[tail + k] / dt;
     add_virial(m.a, m.b, r, lambda * m.ja[0], lambda * m.ja[1], lambda * m.ja[2], lub_virial);
   }
 }
@@ -424,7 +424,8 @@ void FixLubricateSplit::collect_modes()
   modes.clear();
   n_lubricated = 0;
   const double dt = update->dt;
-  for (const auto &p : pairs) {
+  for (size_t ip = 0; ip < pairs.size(); ip++) {
+    const NearPair &p = pairs[ip];
     if (p.gap >= lubrication_range()) continue;
     n_lubricated++;
     const double allowed = gap_tol * p.gap / dt;
@@ -432,7 +433,7 @@ void FixLubricateSplit::collect_modes()
     const double ra = rigid->radius_of(p.a), rb = wall ? -1.0 : rigid->radius_of(p.b);
     auto add_mode = [&](SDPD::PairMode m, double c) {
       SDPD::set_image_velocity(m, p.dv);
-      modes.push_back(ModeTerm{m, c, allowed, {p.lever[0], p.lever[1], p.lever[2]}});
+      modes.push_back(ModeTerm{m, c, allowed, ip});
     };
     if (p.gap < sc_used)
       add_mode(SDPD::squeeze_mode(p.a, p.b, p.e),

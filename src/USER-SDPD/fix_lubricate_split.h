@@ -55,7 +55,7 @@ class FixLubricateSplit : public Fix, public FixRigidNoslipBoundary::BodyStage {
     SDPD::PairMode mode;
     double c;
     double allowed;    // converged change of its velocity over a step (gap_tol gap/dt)
-    double lever[3];   // its pair's (NearPair::lever), for the virial
+    size_t pair;       // its index in pairs (whose lever gives the virial)
   };
 
   std::string rigid_id;
