@@ -85,6 +85,11 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   shifted at s_c +4.4 %: not monotonic in the coupling). At dx 0.1 (12-box)
   y_rel is +3.8 % but the path 0.285 a (squeeze only 0.141 a). The case's
   checks stay squeeze only, the published scheme (method.md 3).
+- 40 x 40 box, open start (session 44, open_box40; ~70 min on one core): it
+  follows Stokes' path over the other disk and leaves it below (final y_rel
+  0.852 a against 0.902 a, -5.5 %; the 20-box run ends 7 % high), path
+  0.111 a; with tangential yes -6.3 %, path 0.111 a. So in validation.md's box
+  tangential yes passes the closed start and leaves the open one as it was.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
@@ -329,16 +334,16 @@ def full_cases(fine_open=True):
         cases.append(("open_dx0.1_box20", dict(offset=offset, nstrain=nstrain, box=20.0, dx=0.1, tag="_box20",
                                                **SETUP), "dx = 0.1, box 20"))
     cases += [(f"closed_dx{dx:g}_box12", dict(BOX12, dx=dx, **SETUP), f"dx = {dx:g}, box 12") for dx in (0.2, 0.1)]
-    offset, nstrain = TRAJECTORIES["closed"]
-    cases.append(("closed_box40", dict(offset=offset, nstrain=nstrain, box=40.0, tag="_box40", **SETUP),
-                  "dx = 0.2, box 40"))
+    for name, (offset, nstrain) in TRAJECTORIES.items():     # validation.md's box
+        cases.append((f"{name}_box40", dict(offset=offset, nstrain=nstrain, box=40.0, tag="_box40", **SETUP),
+                      "dx = 0.2, box 40"))
     return cases
 
 
 def full(work, v, runs=None, committed=False):
     """runs: optional {name: centres.dat} of finished runs with these parameters
     (name = closed, open, open_dx0.1_box20, closed_dx0.2_box12,
-    closed_dx0.1_box12, closed_box40)
+    closed_dx0.1_box12, closed_box40, open_box40)
     instead of running them;
     committed: take every trajectory not in runs from results/NAME.dat (to
     report again without the runs)."""
