@@ -78,6 +78,7 @@ ok = worst < 1e-4 and worst_virial < 1e-8 and drift < 1e-12 and ranks < 1e-10 an
 print("tangential: extra force/torques " + ", ".join(
     f"{k[2:]} {got:.8g} vs {e:.8g} (sc_tangential {sct:.3g})" for (sct, k), (got, e, _) in errs.items())
     + f" (worst rel. error {worst:.2g}); their virial xy " + ", ".join(
-    f"{got:.8g} vs r_x F_y {e:.8g}" for got, e, _ in virial.values()) + f" (worst {worst_virial:.2g}); free disks: momentum drift {drift:.2g}, "
+    f"{got:.8g} vs r_x F_y {e:.8g}" for got, e, _ in virial.values()) + f" (worst {worst_virial:.2g}); "
+    f"free disks: momentum drift {drift:.2g}, "
     f"2 ranks against 1 {ranks:.2g}; one sweep, kick spread against first {kicks:.2g} ({'PASS' if ok else 'FAIL'})")
 PY
