@@ -89,7 +89,7 @@ is Stokes flow in each run's own channel (walls and x-period as simulated).
   follows Stokes' path over the other disk and leaves it below (final y_rel
   0.852 a against 0.902 a, -5.5 %; the 20-box run ends 7 % high), path
   0.111 a; with tangential yes -6.3 %, path 0.111 a. So in validation.md's box
-  tangential yes passes the closed start and leaves the open one as it was.
+  tangential yes passes the closed start and leaves the open one failing.
 - 12 x 12 box at 4x the shear rate (Re 0.05), dx 0.2 -> 0.1: final y_rel -28 %
   -> -4.1 % of Stokes', path 0.139 / 0.141 a.
 - Long runs go in parts (simulate_in_parts: in.two_disks' walltime and resume),
