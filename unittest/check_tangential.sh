@@ -59,13 +59,13 @@ for run, base, sct in cases:
     for k, e in expected(run["v_gap"][-2], sct).items():
         errs[(sct, k)] = (run[k][-1] - base[k][-1], e, abs(run[k][-1] - base[k][-1] - e) / abs(e))
 # the held disks' fluid is the same in both runs, so the virial differs by the
-# modes' r_x F_y: the lever's x from disk 2 to disk 1 (-(2.5 + gap) at the
-# start, when they are level; it stays so as they slide along y) times the
+# modes' r_x F_y: the lever's x from disk 2 to disk 1 (-(a1 + a2 + gap) at
+# the start, when they are level; it stays so as they slide along y) times the
 # extra force on disk 1, over the box's area 10 x 8
 virial = {}
 for run, base, sct in cases:
     got = (run["c_p[4]"][-1] - base["c_p[4]"][-1]) * 80.0
-    e = -(2.5 + run["v_gap"][0]) * (run["v_F1y"][-1] - base["v_F1y"][-1])
+    e = -(a1 + a2 + run["v_gap"][0]) * (run["v_F1y"][-1] - base["v_F1y"][-1])
     virial[sct] = (got, e, abs(got - e) / abs(e))
 drift = (max(np.max(np.abs(free[c] - free[c][0])) for c in ("v_px", "v_py"))
          / math.hypot(free["v_px"][0], free["v_py"][0]))
