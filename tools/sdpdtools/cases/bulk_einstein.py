@@ -77,6 +77,13 @@ def quick(work, v):
     v.check(NAME + "-quick", r["eta_f"], 1.0, 0.5, what="viscosity of the fluid alone over one strain period")
 
 
+def fit(rows, power):
+    """[eta] = A + B phi^power through the rows of intrinsic(): (A, B)"""
+    x = np.array([r["phi"] for r in rows]) ** power
+    slope, at_zero = np.polyfit(x, np.array([r["eta"] for r in rows]), 1)
+    return at_zero, slope
+
+
 def write_intrinsic(path, sides, results):
     """intrinsic.dat: one row per cap and box side (results: cap -> rows of intrinsic())"""
     with open(path, "w") as f:
@@ -91,22 +98,19 @@ def full(work, v):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     results = {b: [intrinsic(work, s, b) for s in SIDES] for b in (3.0, 1.5)}
-    fits = {}
+    fits = {b: fit(rows, 1.0) for b, rows in results.items()}
     for beta_max, rows in results.items():
-        phi = np.array([r["phi"] for r in rows])
-        eta = np.array([r["eta"] for r in rows])
-        fits[beta_max] = np.polyfit(phi, eta, 1)
         line = ", ".join(f"phi {r['phi']:.4f}: [eta] {r['eta']:.4f}, spin {r['spin']:.4f}" for r in rows)
-        print(f"{NAME} beta_max {beta_max:g}: {line}; [eta] at phi -> 0: {fits[beta_max][1]:.4f}, "
-              f"slope {fits[beta_max][0]:.3g}", flush=True)
-    v.check(NAME, fits[3.0][1], 2.0, 3.0, what="[eta] at phi -> 0 (line through phi 0.016-0.061, beta_max 3)")
+        print(f"{NAME} beta_max {beta_max:g}: {line}; [eta] at phi -> 0: {fits[beta_max][0]:.4f}, "
+              f"slope {fits[beta_max][1]:.3g}", flush=True)
+    v.check(NAME, fits[3.0][0], 2.0, 3.0, what="[eta] at phi -> 0 (line through phi 0.016-0.061, beta_max 3)")
     for r in results[3.0]:
         v.check(NAME, r["eta"], 2.0, 6.0, what=f"[eta] at phi {r['phi']:.4f} (beta_max 3)")
         v.check(NAME, r["spin"], -0.5, 1.0, what=f"mean spin / gammadot of the free disk at phi {r['phi']:.4f}")
     for side, r in zip(SIDES, results[3.0]):
         v.check(NAME, r["eta_f"], 1.0, 0.5, what=f"viscosity of the fluid alone over one strain period, L {side:g}")
-    print(f"{NAME} with the default cap beta_max 1.5 (information): [eta] at phi -> 0 {fits[1.5][1]:.4f} "
-          f"({100 * (fits[1.5][1] / 2 - 1):+.1f} %)", flush=True)
+    print(f"{NAME} with the default cap beta_max 1.5 (information): [eta] at phi -> 0 {fits[1.5][0]:.4f} "
+          f"({100 * (fits[1.5][0] / 2 - 1):+.1f} %)", flush=True)
 
     out = results_dir(NAME)
     write_intrinsic(os.path.join(out, "intrinsic.dat"), SIDES, results)
@@ -116,7 +120,8 @@ def full(work, v):
     for beta_max, marker in ((3.0, "o"), (1.5, "s")):
         rows = results[beta_max]
         ax.plot([r["phi"] for r in rows], [r["eta"] for r in rows], marker, label=f"SDPD, beta_max {beta_max:g}")
-        ax.plot(grid, np.polyval(fits[beta_max], grid), "--", color=ax.lines[-1].get_color())
+        at_zero, slope = fits[beta_max]
+        ax.plot(grid, at_zero + slope * grid, "--", color=ax.lines[-1].get_color())
     ax.set_xlabel("phi (one disk per Lees-Edwards cell)")
     ax.set_ylabel("[eta] = (eta_s / eta_f - 1) / phi")
     ax.set_ylim(1.6, 2.3)

@@ -38,7 +38,7 @@ import numpy as np
 from .. import lattice_viscosity
 from ..lammps import TOP, run, thermo_blocks
 from ..report import results_dir, save_png
-from .bulk_einstein import write_intrinsic
+from .bulk_einstein import fit, write_intrinsic
 
 NAME = "bulk_einstein3d"
 SUMMARY = "bulk (Lees-Edwards) shear, 3D: Einstein coefficient 5/2 of dilute spheres, free sphere spin"
@@ -92,13 +92,6 @@ def quick(work, v):
     v.check(NAME + "-quick", r["spin"], -0.5, 3.0, what="mean spin of the free sphere / gammadot")
     v.check(NAME + "-quick", r["eta_f"], r["eta_lattice"], 0.5,
             what="virial viscosity of the fluid alone against the lattice sums at its strains")
-
-
-def fit(rows, power):
-    """[eta] = A + B phi^power through the rows: (A, B)"""
-    x = np.array([r["phi"] for r in rows]) ** power
-    slope, at_zero = np.polyfit(x, np.array([r["eta"] for r in rows]), 1)
-    return at_zero, slope
 
 
 def full(work, v):
