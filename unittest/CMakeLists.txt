@@ -390,6 +390,12 @@ add_test(NAME tools:two_disks_parts
                  $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/two-disks-parts)
 set_tests_properties(tools:two_disks_parts PROPERTIES PASS_REGULAR_EXPRESSION "two_disks_parts: OK")
 
+# ---- two_disks (M1) reported again from its committed trajectories rewrites them as they are
+add_test(NAME tools:two_disks_report
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_two_disks_report.py ${SDPD_DIR}/tools
+                 ${CMAKE_CURRENT_BINARY_DIR}/two-disks-report)
+set_tests_properties(tools:two_disks_report PROPERTIES PASS_REGULAR_EXPRESSION "two_disks_report: OK")
+
 # ---- tools/validate keeps the notes of a case's summary.txt when it is rerun
 add_test(NAME tools:summary_notes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary_notes.py ${SDPD_DIR}/tools

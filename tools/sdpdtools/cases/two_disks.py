@@ -282,9 +282,10 @@ def quick(work, v):
 
 
 def read_committed(name):
-    """strain and c2 - c1 of the simulation columns of results/NAME.dat"""
+    """strain and the paths (complex c2 - c1) of results/NAME.dat in its
+    column order: the simulation first, Stokes in the run's channel last"""
     rows = np.array(read_rows(os.path.join(results_dir(NAME), f"{name}.dat")))
-    return rows[:, 0], rows[:, 1] + 1j * rows[:, 2]
+    return rows[:, 0], [rows[:, k] + 1j * rows[:, k + 1] for k in range(1, rows.shape[1], 2)]
 
 
 def write_trajectory(name, header, strain, *paths):
@@ -312,15 +313,19 @@ def write_report(filename, lines):
     print("\n".join(lines), flush=True)
 
 
-def trajectory_of(key, finished, committed_name, run_it):
-    """strain and c2 - c1 of one of a study's runs: from finished[key] (its
-    centres.dat) if there, else from results/committed_name.dat if a name is
-    given, else run_it()"""
-    if key in finished:
-        return read_centres(finished[key])
-    if committed_name:
-        return read_committed(committed_name)
-    return run_it()
+def trajectory_of(key, finished, committed_name, run_it, box, cache):
+    """strain, c2 - c1 and Stokes' c2 - c1 in the run's channel of one of a
+    study's runs: from finished[key] (its centres.dat) if there, else from
+    results/committed_name.dat if a name is given, else run_it(). The
+    reference is computed (confined_reference; cache is its file, "{end}" in
+    it the run's last strain) for the first and the last; a committed one
+    comes with its own, as the six digits there would start it from another
+    point (reporting again then rewrites nothing)."""
+    if key not in finished and committed_name:
+        strain, paths = read_committed(committed_name)
+        return strain, paths[0], paths[-1]
+    strain, r_sim = read_centres(finished[key]) if key in finished else run_it()
+    return strain, r_sim, confined_reference(r_sim[0], strain, box, cache=cache.format(end=f"{strain[-1]:.0f}"))
 
 
 def full_cases(fine_open=True):
@@ -355,11 +360,11 @@ def full(work, v, runs=None, committed=False):
     fig, (ax, zoom) = plt.subplots(2, 1, figsize=(7.5, 9.0))
     os.makedirs(work, exist_ok=True)    # the confined references' cache
     for name, kw, label in full_cases():
-        strain, r_sim = trajectory_of(name, runs, committed and name,
-                                      lambda: simulate(work, name.split("_")[0], **kw))
-        r_free = reference(r_sim[0], strain)
-        r_ref = confined_reference(r_sim[0], strain, kw["box"],
-                                   cache=os.path.join(work, f"confined_{name}.dat"))
+        strain, r_sim, r_ref = trajectory_of(name, runs, committed and name,
+                                             lambda: simulate(work, name.split("_")[0], **kw), kw["box"],
+                                             os.path.join(work, f"confined_{name}.dat"))
+        from_file = committed and name not in runs
+        r_free = read_committed(name)[1][1] if from_file else reference(r_sim[0], strain)
         compare(v, NAME, name, strain, r_sim, r_ref, r_free)
         write_trajectory(name, f"{label}: strain  x_rel y_rel (simulation)  x_rel y_rel (Stokes, unbounded)  "
                          "x_rel y_rel (Stokes in the same channel), units of a", strain, r_sim, r_free, r_ref)
@@ -401,10 +406,10 @@ def boundary_pressure_study(work, finished=None):
     for name, kw, label in full_cases(fine_open=False):
         for bpressure in ("neumann", "hamiltonian"):
             hamiltonian = dict(kw, tag=kw.get("tag", "") + "_hamiltonian", bpressure=bpressure)
-            strain, r_sim = trajectory_of(name, finished if bpressure == "hamiltonian" else {},
-                                          bpressure == "neumann" and name,
-                                          lambda: simulate(work, name.split("_")[0], **hamiltonian))
-            r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
+            strain, r_sim, r_ref = trajectory_of(name, finished if bpressure == "hamiltonian" else {},
+                                                 bpressure == "neumann" and name,
+                                                 lambda: simulate(work, name.split("_")[0], **hamiltonian),
+                                                 kw["box"], os.path.join(work, f"confined_{name}.dat"))
             compare(v, f"{NAME} {bpressure}", name, strain, r_sim, r_ref)
     write_report("boundary_pressure.txt", lines + v.lines)
 
@@ -457,12 +462,11 @@ def deep_start_study(work, finished=None, committed=False):
         name = f"deep_start_box{box:g}{variant}"
         label = f"box {box:g}" + (f", {factor:g}x the rate" if factor != 1.0 else "") + "".join(
             f", {k} {value:g}" for k, value in settings.items())
-        strain, r_sim = trajectory_of(name, finished, committed and name,
-                                      lambda: simulate(work, "closed", DEEP_START, DEEP_STRAINS, box=box,
-                                                       gammadot=factor * GAMMADOT, tag=f"_box{box:g}_deep{variant}",
-                                                       **SETUP, **settings))
-        r_ref = confined_reference(r_sim[0], strain, box,
-                                   cache=os.path.join(work, f"confined_deep_box{box:g}_to{strain[-1]:.0f}.dat"))
+        strain, r_sim, r_ref = trajectory_of(
+            name, finished, committed and name,
+            lambda: simulate(work, "closed", DEEP_START, DEEP_STRAINS, box=box, gammadot=factor * GAMMADOT,
+                             tag=f"_box{box:g}_deep{variant}", **SETUP, **settings),
+            box, os.path.join(work, f"confined_deep_box{box:g}_to{{end}}.dat"))
         compare(v, f"{NAME} deep start", label, strain, r_sim, r_ref)
         gaps.append(f"#   {label}: smallest gap {smallest_gap(r_sim):.3f} a (Stokes in the channel "
                     f"{smallest_gap(r_ref):.3f} a)")
@@ -520,11 +524,10 @@ def lubrication_off_study(work, committed=False):
     v = Verdicts()
     gaps = []
     for name, label in (("open", "with the fix (committed)"), ("open_nolub", "lub no")):
-        strain, r_sim = trajectory_of(
+        strain, r_sim, r_ref = trajectory_of(
             name, {}, (name == "open" or committed) and name,
-            lambda: simulate(work, "open", offset, nstrain, tag="_box20_nolub", **dict(SETUP, lub="no")))
-        r_ref = confined_reference(r_sim[0], strain, 20.0,
-                                   cache=os.path.join(work, f"confined_open_box20_to{strain[-1]:.0f}.dat"))
+            lambda: simulate(work, "open", offset, nstrain, tag="_box20_nolub", **dict(SETUP, lub="no")),
+            20.0, os.path.join(work, "confined_open_box20_to{end}.dat"))
         compare(v, f"{NAME} lubrication off", label, strain, r_sim, r_ref)
         gaps.append(f"#   {label:<25} smallest gap {smallest_gap(r_sim):.3f} a")
         if name == "open_nolub":
@@ -569,10 +572,11 @@ def tangential_study(work, finished=None, committed=False, names=None):
     for name, kw, label in full_cases(fine_open=False):
         if names is not None and name not in names:
             continue
-        strain, r_sim = trajectory_of(name, finished, committed and f"{name}_tangential",
-                                      lambda: tangential_run(work, name, kw))
-        r_ref = confined_reference(r_sim[0], strain, kw["box"], cache=os.path.join(work, f"confined_{name}.dat"))
-        squeeze_only = read_committed(name)
+        strain, r_sim, r_ref = trajectory_of(name, finished, committed and f"{name}_tangential",
+                                             lambda: tangential_run(work, name, kw), kw["box"],
+                                             os.path.join(work, f"confined_{name}.dat"))
+        s_committed, committed_paths = read_committed(name)
+        squeeze_only = s_committed, committed_paths[0]
         for tag, (s_run, r_run) in (("squeeze only (committed)", squeeze_only), ("tangential yes", (strain, r_sim))):
             compare(v, f"{NAME} tangential", f"{name}, {tag}", s_run, r_run, np.interp(
                 s_run, strain, r_ref.real) + 1j * np.interp(s_run, strain, r_ref.imag))
@@ -618,7 +622,7 @@ def orbit_sensitivity(work):
                                                         cache=os.path.join(work, f"confined_y{y0:g}.dat")))
         cells = [f"{value:<9.3f}" if value is not None else "open     " for value in (*free, *confined)]
         lines.append(f"{y0:<8g} {cells[0]}          {cells[1]} {cells[2]}       {cells[3]}")
-    strain, r_sim = read_committed("closed_box40")
+    strain, (r_sim, *_) = read_committed("closed_box40")
     s_sim, x_sim = crossing(strain, r_sim)
     lines.append(f"# the committed 40-box run (closed_box40.dat, from y0 = {r_sim[0].imag:g}): crosses at strain "
                  f"{s_sim:.3f}, x_rel {x_sim:.3f} a")
@@ -639,14 +643,17 @@ def orbit_sensitivity(work):
 # run that is the case's rate
 RATE_RUNS = {("closed", 40.0): ((0.25, 8.0), (0.5, 8.0), (2.0, 8.0), (4.0, 4.0)),
              ("closed", 20.0): ((0.25, 8.0), (0.5, 8.0)),
-             ("open", 20.0): ((0.5, 8.0), (2.0, 8.0), (4.0, 4.0))}
-RATE_STRAINS = {("closed", 40.0): 11.0, ("closed", 20.0): 14.0, ("open", 20.0): TRAJECTORIES["open"][1]}
-COMMITTED_RUN = {("closed", 40.0): "closed_box40", ("closed", 20.0): "closed", ("open", 20.0): "open"}
+             ("open", 20.0): ((0.5, 8.0), (2.0, 8.0), (4.0, 4.0)),
+             ("open", 40.0): ((0.5, 8.0),)}
+RATE_STRAINS = {("closed", 40.0): 11.0, ("closed", 20.0): 14.0, ("open", 20.0): TRAJECTORIES["open"][1],
+                ("open", 40.0): TRAJECTORIES["open"][1]}
+COMMITTED_RUN = {("closed", 40.0): "closed_box40", ("closed", 20.0): "closed", ("open", 20.0): "open",
+                 ("open", 40.0): "open_box40"}
 # the plot per start: figure size, (x limits, y limits) of the whole and of
 # the zoom, the zoom's title and aspect (the open exit is long and flat), the legend's place
 REYNOLDS_PANELS = {"closed": dict(size=(7.5, 9.0), whole=((-0.5, 4.5), (-1.0, 2.3)), zoom=((2.4, 4.0), (-0.5, 0.7)),
                                   zoom_title="the turn", zoom_aspect="equal", legend="lower left"),
-                   "open": dict(size=(9.0, 7.5), whole=((-6.5, 7.5), (0.3, 2.5)), zoom=((2.0, 7.5), (0.6, 1.6)),
+                   "open": dict(size=(9.0, 7.5), whole=((-6.5, 8.5), (0.3, 2.5)), zoom=((2.0, 8.5), (0.6, 1.6)),
                                 zoom_title="the exit (the check: y_rel at the end)", zoom_aspect="auto",
                                 legend="upper left")}
 
@@ -702,11 +709,10 @@ def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed
     for factor, relax in runs:
         settings = dict(SETUP, relax=relax, box=box, gammadot=factor * GAMMADOT, tag=f"_box{box:g}_rate{factor:g}x")
         from_file = COMMITTED_RUN[study] if factor == 1.0 else committed and reynolds_name(start, box, factor)
-        strain, r_sim = trajectory_of(factor, {} if factor == 1.0 else finished, from_file,
-                                      lambda: simulate(work, start, offset, RATE_STRAINS[study], **settings))
         # the runs share a start: a cache per length of run (its key checks the grid)
-        cache = os.path.join(work, f"confined_{start}_box{box:g}_to{strain[-1]:.0f}.dat")
-        r_ref = confined_reference(r_sim[0], strain, box, cache=cache)
+        strain, r_sim, r_ref = trajectory_of(factor, {} if factor == 1.0 else finished, from_file,
+                                             lambda: simulate(work, start, offset, RATE_STRAINS[study], **settings),
+                                             box, os.path.join(work, f"confined_{start}_box{box:g}_to{{end}}.dat"))
         name = f"Re {0.0125 * factor:g} (relax {relax:g}){', committed' if factor == 1.0 else ''}"
         compare(v, f"{NAME} reynolds", name, strain, r_sim, r_ref)
         at = [np.argmin(abs(strain - S)) for S in every2]
