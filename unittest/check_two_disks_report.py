@@ -28,7 +28,7 @@ two_disks.full(runs, v, committed=True)
 two_disks.deep_start_study(runs, committed=True)
 two_disks.tangential_study(runs, committed=True)
 two_disks.lubrication_off_study(runs, committed=True)
-for (start, box) in [k for k in two_disks.RATE_RUNS if k != ("open", 40.0)]:
+for (start, box) in two_disks.RATE_RUNS:
     two_disks.reynolds_study(runs, box=box, committed=True, start=start)
 
 dat = sorted(os.path.basename(p) for p in glob.glob(os.path.join(committed, "*.dat")))

@@ -685,7 +685,8 @@ def reynolds_study(work, box=40.0, finished=None, committed=False, start="closed
     made; committed: the others from those results files; else each is run in
     work (and reused there). On one core, closed 40-box: ~20 min at 4x, 25 min
     at 2x, 75 min at 0.5x, ~3 h at 0.25x (simulate_in_parts); 20-box: 25 min
-    at 0.5x (closed or open), 50 min at 0.25x."""
+    at 0.5x (closed or open), 50 min at 0.25x; open 40-box at 0.5x 77 min on 2
+    ranks (session 45: y_rel -7.7 %, path 0.159 a, worse than at the rate)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
