@@ -1,6 +1,6 @@
 """two_disks.simulate_in_parts: in.two_disks stopped by its wall-time limit and
-continued from its restart files, part after part, ends where the same run in
-one piece does (the same output strains, relative positions to 1e-5 a: the
+continued from its restart files, part after part (in the relaxation with the
+disks held and in the shear), ends where the same run in one piece does (the same output strains, relative positions to 1e-5 a: the
 restarted parts differ from it by round-off grown in the fluid, 4e-7 a here), and says when it is done;
 read_centres keeps the later of the rows a killed part's successor writes again.
 Arguments: tools folder, lmp binary, scratch folder.
@@ -16,8 +16,9 @@ from sdpdtools.cases import two_disks  # noqa: E402
 
 os.environ["SDPD_LMP"] = sys.argv[2]
 work = scratch_folder(sys.argv[3])
-# the closed start in a 10-box at 4x the case's rate: ~5 s on one core
-settings = dict(box=10.0, gammadot=4 * two_disks.GAMMADOT, relax=0.2, pb="auto")
+# the closed start in a 10-box at 4x the case's rate after a relaxation of
+# 1.5 time units: ~10 s on one core
+settings = dict(box=10.0, gammadot=4 * two_disks.GAMMADOT, relax=1.5, pb="auto")
 offset = two_disks.TRAJECTORIES["closed"][0]
 strain, whole = two_disks.simulate(os.path.join(work, "whole"), "closed", offset, 1.0, **settings)
 
@@ -28,6 +29,11 @@ while not done and parts < 30:
                                                          **settings)
     parts += 1
 expect(done, f"the parts reach the run's end ({parts} parts)")
+logs = [open(os.path.join(work, "parts", "closed_dx0.2", f"log.part{k + 1}.lammps")).read() for k in range(parts)]
+stopped = sum("two_disks: relaxation at step" in log for log in logs)
+relaxed_in = sum("f_held" in log for log in logs)     # the relaxation's thermo header
+expect(stopped >= 1 and relaxed_in == stopped + 1,
+       f"the relaxation ran in {relaxed_in} parts, {stopped} of them stopped by the limit")
 expect(parts >= 2, f"the run was split ({parts} parts; a faster machine needs a longer run here)")
 expect(np.array_equal(s_parts, strain), f"the same output strains ({len(s_parts)} rows, {len(strain)} in one piece)")
 if len(s_parts) == len(strain):

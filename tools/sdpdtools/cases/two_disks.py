@@ -162,6 +162,7 @@ def simulate(work, name, offset, nstrain, box=20.0, dx=DX, gammadot=GAMMADOT, np
 
 
 RESTARTS = ("two.restart.a", "two.restart.b", "two.restart.last")
+RELAX_RESTARTS = ("two.relax.a", "two.relax.b", "two.relax.last")     # written in the relaxation
 # in.two_disks' line after the sheared run: the run reached its end when both steps agree
 REACHED_END = re.compile(r"two_disks: step (\d+) of \1\b")
 
@@ -169,26 +170,32 @@ REACHED_END = re.compile(r"two_disks: step (\d+) of \1\b")
 def simulate_in_parts(work, name, offset, nstrain, walltime, box=20.0, dx=DX, gammadot=GAMMADOT, nprocs=1,
                       hdx=1.5, tag="", **pair_vars):
     """simulate() for runs longer than a session: one part of at most walltime
-    seconds of shear (the relaxation, in the first part, is not limited),
-    continued by the next call from the newest restart file in the run folder
-    (the one written at the stop, or the last of every 1/4 strain if the part
-    was killed). Returns (done, strain, c2 - c1 so far). The parts must use the
-    same lmp binary and settings (the restart files are the binary's own)."""
+    seconds (relaxation and shear alike), continued by the next call from the
+    newest restart file in the run folder (the one written at the stop, or the
+    last of every 1/8 of the relaxation or 1/4 strain if the part was killed).
+    Returns (done, strain, c2 - c1 so far; empty while still relaxing). The
+    parts must use the same lmp binary and settings (the restart files are the
+    binary's own)."""
     wd = run_folder(work, name, dx, tag)
     parts = sorted(glob.glob(os.path.join(wd, "log.part*.lammps")), key=lambda p: int(p.split("part")[-1][:-7]))
     if parts:
         with open(parts[-1]) as f:
             if REACHED_END.search(f.read()):
                 return (True,) + read_centres(os.path.join(wd, "centres.dat"))
-    restarts = [os.path.join(wd, f) for f in RESTARTS if os.path.exists(os.path.join(wd, f))]
+    restarts = [f for f in RESTARTS + RELAX_RESTARTS if os.path.exists(os.path.join(wd, f))]
     variables = dict(L=box, dx=dx, gammadot=gammadot, nstrain=nstrain, hdx=hdx, walltime=walltime, **pair_vars)
     if restarts:
-        variables.update(data=os.path.join(wd, "data.two"), resume="yes",
-                         restart=os.path.basename(max(restarts, key=os.path.getmtime)))
+        newest = max(restarts, key=lambda f: os.path.getmtime(os.path.join(wd, f)))
+        variables.update(data=os.path.join(wd, "data.two"), resume="yes", restart=newest)
+        if newest in RELAX_RESTARTS:
+            variables["phase"] = "relax"
     else:
         wd, variables["data"] = prepare(work, name, offset, box, dx, hdx, tag)
     log = run(SCRIPT, wd, variables, nprocs=nprocs, log=f"log.part{len(parts) + 1}.lammps")
-    return (REACHED_END.search(log) is not None,) + read_centres(os.path.join(wd, "centres.dat"))
+    centres = os.path.join(wd, "centres.dat")
+    if not os.path.exists(centres):      # the part ended in the relaxation
+        return False, np.array([]), np.array([], complex)
+    return (REACHED_END.search(log) is not None,) + read_centres(centres)
 
 
 def read_centres(path):
