@@ -1,8 +1,10 @@
 """two_disks.simulate_in_parts: in.two_disks stopped by its wall-time limit and
 continued from its restart files, part after part (in the relaxation with the
-disks held and in the shear), ends where the same run in one piece does (the same output strains, relative positions to 1e-5 a: the
-restarted parts differ from it by round-off grown in the fluid, 4e-7 a here), and says when it is done;
-read_centres keeps the later of the rows a killed part's successor writes again.
+disks held and in the shear), ends where the same run in one piece does (the
+same output strains, relative positions to 1e-5 a: the restarted parts differ
+from it by round-off grown in the fluid, 4e-7 a here), and says when it is
+done; read_centres keeps the later of the rows a killed part's successor
+writes again.
 Arguments: tools folder, lmp binary, scratch folder.
 Prints "two_disks_parts: OK" when all hold."""
 import os
