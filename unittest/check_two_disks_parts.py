@@ -31,7 +31,8 @@ while not done and parts < 30:
                                                          **settings)
     parts += 1
 expect(done, f"the parts reach the run's end ({parts} parts)")
-logs = [open(os.path.join(work, "parts", "closed_dx0.2", f"log.part{k + 1}.lammps")).read() for k in range(parts)]
+folder = two_disks.run_folder(os.path.join(work, "parts"), "closed", two_disks.DX, "")
+logs = [open(os.path.join(folder, f"log.part{k + 1}.lammps")).read() for k in range(parts)]
 stopped = sum("two_disks: relaxation at step" in log for log in logs)
 relaxed_in = sum("f_held" in log for log in logs)     # the relaxation's thermo header
 expect(stopped >= 1 and relaxed_in == stopped + 1,
